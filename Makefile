@@ -1,0 +1,48 @@
+# ENDURANCE autonomy stack: the two commands a newcomer needs are `make run` and `make test`.
+# Every target first installs the Debian packages listed in debian-packages.txt (quiet when present).
+SHELL := /bin/bash
+ROOT := $(CURDIR)
+JOBS ?= 2
+RVIZ ?= 0
+RTF ?= 1.0
+FUZZ_SECONDS ?= 60
+CATKIN := source scripts/env.sh && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+          -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
+
+.PHONY: all deps build test run bench fuzz format lint clean
+
+all: build
+
+deps:
+	@bash scripts/deps.sh
+
+build: deps
+	@$(CATKIN) -j$(JOBS) > build.log 2>&1 || { tail -n 60 build.log; echo "build failed: see build.log"; exit 1; }
+	@echo "build: ok (log in build.log)"
+
+# Lint, unit tests (gtest), node tests (rostest), launch-file checks, a short fuzz run and the
+# system tests; ends with one line `N passed, M failed`.
+test: build
+	@bash scripts/run_tests.sh
+
+# The default simulated mission: the lake, the vehicle, its drivers against the device emulators.
+run: build
+	@source scripts/env.sh && source devel/setup.bash && \
+	  roslaunch launch/sim.launch rviz:=$(if $(filter 1 true yes,$(RVIZ)),true,false) real_time_factor:=$(RTF)
+
+# Benchmarks: every figure on its own line as `BENCH <name> <value> <unit>`. Never part of `make test`.
+bench: build
+	@bash scripts/run_bench.sh
+
+# Longer libFuzzer runs of every protocol parser (FUZZ_SECONDS each).
+fuzz: deps
+	@bash src/endurance_driver/fuzz/run_fuzz.sh $(FUZZ_SECONDS) $(ROOT)/build/fuzz
+
+format:
+	@find src -name '*.h' -o -name '*.cpp' | xargs clang-format -i
+
+lint: deps
+	@source scripts/env.sh && for p in src/*/; do catkin_lint -W2 --strict $$p || exit 1; done
+
+clean:
+	rm -rf build devel build.log

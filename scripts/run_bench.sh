@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# `make bench`: runs every bench_* executable the packages build and the scenario benchmarks under
+# test/bench/, and prints each figure on its own line `BENCH <name> <value> <unit>`.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+source scripts/env.sh
+source devel/setup.bash
+out=build/bench
+mkdir -p "$out"
+status=0
+# Frames for the docking detector benchmark come from the simulator's camera renderer.
+if [ -x devel/lib/endurance_sim/render_frames ]; then
+  export ENDURANCE_DOCK_FRAMES="$PWD/$out/dock_frames"
+  devel/lib/endurance_sim/render_frames --out "$ENDURANCE_DOCK_FRAMES" > "$out/render_frames.log" 2>&1 \
+    || echo "bench: render_frames failed (see $out/render_frames.log)" >&2
+fi
+for exe in devel/lib/*/bench_*; do
+  [ -x "$exe" ] || continue
+  name=$(basename "$exe")
+  echo "bench: $exe" >&2
+  if ! "$exe" > "$out/$name.log" 2> "$out/$name.err"; then
+    echo "bench: $name failed (see $out/$name.err)" >&2
+    status=1
+  fi
+  grep -E '^BENCH ' "$out/$name.log" || true
+done
+for script in test/bench/*.sh; do
+  [ -f "$script" ] || continue
+  bash "$script" || status=1
+done
+exit $status
