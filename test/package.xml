@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>endurance_system_tests</name>
+  <version>0.1.0</version>
+  <description>System tests of the ENDURANCE stack: the launch files, the simulated lake end to end,
+    and what an operator sees in rviz (screenshots under Xvfb).</description>
+  <maintainer email="endurance-dev@example.org">ENDURANCE developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>endurance_msgs</test_depend>
+  <test_depend>endurance_sim</test_depend>
+  <test_depend>endurance_mission</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
+  <test_depend>nodelet</test_depend>
+  <test_depend>rviz</test_depend>
+</package>

@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Opens an rviz config under Xvfb (software GL), takes a screenshot of the root window with
+ImageMagick's `import`, and checks that colour classes given in `~checks` are drawn in their region
+of the 3D view: the operator must actually see the vehicle and the lake, not an empty grid."""
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rosunit
+
+WIDTH, HEIGHT = 1280, 800
+
+
+def read_ppm(path):
+    with open(path, 'rb') as f:
+        data = f.read()
+    # P6 header: magic, width, height, maxval, each separated by whitespace
+    parts = data.split(maxsplit=4)
+    assert parts[0] == b'P6', 'not a binary PPM'
+    w, h, maxval = int(parts[1]), int(parts[2]), int(parts[3])
+    assert maxval == 255
+    pixels = np.frombuffer(parts[4][: w * h * 3], dtype=np.uint8)
+    return pixels.reshape(h, w, 3)
+
+
+def find_view(img, background):
+    """The 3D view is where the rviz background colour (set in the config) shows: the bounding box of
+    the rows and columns in which it covers a good share of the pixels."""
+    bg = np.all(np.abs(img.astype(int) - np.array(background)) <= 3, axis=2)
+    cols = np.where(bg.mean(axis=0) > 0.05)[0]
+    rows = np.where(bg.mean(axis=1) > 0.05)[0]
+    return (cols.min(), rows.min(), cols.max(), rows.max()) if len(cols) and len(rows) else None
+
+
+class RvizScreenshot(unittest.TestCase):
+    def test_operator_sees_the_scene(self):
+        config = rospy.get_param('~rviz_config')
+        shot = rospy.get_param('~screenshot')
+        settle = rospy.get_param('~settle', 20.0)
+        checks = rospy.get_param('~checks')
+        self.assertTrue(os.path.exists(config), config)
+        for tool in ('Xvfb', 'import', 'convert'):
+            self.assertIsNotNone(shutil.which(tool), '%s not installed' % tool)
+        display = ':%d' % (90 + os.getpid() % 100)
+        xvfb = subprocess.Popen(['Xvfb', display, '-screen', '0', '%dx%dx24' % (WIDTH, HEIGHT),
+                                 '-nolisten', 'tcp'], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE='1')
+        rviz = None
+        try:
+            time.sleep(1.5)
+            rviz = subprocess.Popen(['rosrun', 'rviz', 'rviz', '-d', config,
+                                     '__name:=rviz_screenshot'], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            time.sleep(settle)
+            self.assertIsNone(rviz.poll(), 'rviz exited early')
+            os.makedirs(os.path.dirname(shot), exist_ok=True)
+            subprocess.check_call(['import', '-window', 'root', shot], env=env)
+        finally:
+            if rviz is not None:
+                rviz.terminate()
+                try:
+                    rviz.wait(10)
+                except subprocess.TimeoutExpired:
+                    rviz.kill()
+            xvfb.terminate()
+        with tempfile.TemporaryDirectory() as tmp:
+            ppm = os.path.join(tmp, 'shot.ppm')
+            subprocess.check_call(['convert', shot, ppm])
+            img = read_ppm(ppm)
+        view = find_view(img, rospy.get_param('~background', [20, 30, 48]))
+        self.assertIsNotNone(view, 'no 3D view found in the screenshot')
+        x0, y0, x1, y1 = view
+        self.assertGreater(x1 - x0, 300, '3D view too small: %s' % (view,))
+        report = []
+        for c in checks:
+            fx0, fy0, fx1, fy1 = c['region']
+            sub = img[int(y0 + fy0 * (y1 - y0)):int(y0 + fy1 * (y1 - y0)),
+                      int(x0 + fx0 * (x1 - x0)):int(x0 + fx1 * (x1 - x0))].astype(int)
+            lo, hi = np.array(c['min']), np.array(c['max'])
+            mask = np.all((sub >= lo) & (sub <= hi), axis=2)
+            n = int(mask.sum())
+            report.append('%s: %d px (need %d)' % (c['name'], n, c['pixels']))
+        rospy.loginfo('screenshot %s: %s', shot, '; '.join(report))
+        for c, line in zip(checks, report):
+            n = int(line.split(': ')[1].split(' ')[0])
+            self.assertGreaterEqual(n, c['pixels'], 'in %s: %s' % (shot, line))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_rviz_screenshot')
+    rosunit.unitrun('endurance_system_tests', 'rviz_screenshot', RvizScreenshot)
