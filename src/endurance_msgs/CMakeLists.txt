@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(endurance_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs actionlib_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib_msgs geometry_msgs message_generation std_msgs)
 
 add_message_files(
   FILES
@@ -21,10 +21,10 @@ add_message_files(
   VelocitySetpoint.msg
 )
 add_service_files(FILES SetFault.srv SpoolManual.srv)
-add_action_files(FILES Profile.action Dock.action)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
+add_action_files(FILES Dock.action Profile.action)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs actionlib_msgs)
+catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -12,5 +12,6 @@
   <depend>geometry_msgs</depend>
   <depend>actionlib_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

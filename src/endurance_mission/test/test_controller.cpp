@@ -122,8 +122,3 @@ TEST(VehicleController, WrapAngle) {
   EXPECT_NEAR(endurance_mission::wrapAngle(-3 * M_PI / 2), M_PI / 2, 1e-12);
   EXPECT_NEAR(endurance_mission::wrapAngle(0.1), 0.1, 1e-12);
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
