@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.10)
+project(endurance_dock)
+
+add_compile_options(-std=c++17 -Wall -Wextra -Werror)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS EIGEN3 OpenCV
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# ROS-free core: plain C++17 over OpenCV and Eigen.
+add_library(${PROJECT_NAME}_core
+  src/camera_model.cpp
+  src/candidate_extractor.cpp
+  src/light_tracker.cpp
+  src/spiral_planner.cpp
+  src/controllers.cpp
+  src/docking_state_machine.cpp
+)
+target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY config
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+
+# Benchmark (run by `make bench`, never part of the tests).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_dock bench/bench_dock.cpp)
+  target_include_directories(bench_dock PRIVATE test)
+  target_link_libraries(bench_dock ${PROJECT_NAME}_core ${OpenCV_LIBRARIES} benchmark::benchmark)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test_core
+    test/test_main.cpp
+    test/test_camera_model.cpp
+    test/test_candidate_extractor.cpp
+    test/test_light_tracker.cpp
+    test/test_spiral_planner.cpp
+    test/test_controllers.cpp
+    test/test_docking_state_machine.cpp
+  )
+  if(TARGET ${PROJECT_NAME}_test_core)
+    target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
+  endif()
+endif()

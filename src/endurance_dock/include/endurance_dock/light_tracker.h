@@ -1,0 +1,123 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "endurance_dock/candidate_extractor.h"
+
+namespace endurance_dock {
+
+struct TrackerParams {
+  /// Time span of each track's seen/unseen history: the seed kept 24 frames at ~6 Hz. The span,
+  /// not the frame count, is kept at other frame rates. [s, 0.5..60]
+  double history_span = 4.0;
+  /// Ring capacity per track; frames beyond span * rate are dropped oldest first, so at most
+  /// history_capacity / history_span Hz keep the whole span. [frames, 8..4096]
+  int history_capacity = 256;
+  double match_gate = 0.17453292519943295;  // [rad] 10 deg: longer edges are culled (0..pi)
+  /// Edges joining a track and a candidate whose (radius + 0.5 px) differ by more than this
+  /// factor are culled: a lamp's specular glare is much smaller than the lit lamp. [1..100]
+  double max_size_ratio = 2.0;
+  /// Seen or unseen runs shorter than this are flicker of a marginal blob, not blinks, and are
+  /// merged into their neighbours before counting. At the seed's 6 Hz every run lasts at least
+  /// one frame (0.17 s), so the default changes nothing there. 0 = count every change. [s, 0..1]
+  double min_run = 0.1;
+  int score_threshold = 4;  // [transitions, 1..1000] a track at or above it is a blinking light
+  int max_tracks = 64;      // [1..4096] the track pool; the longest-unseen track is recycled
+
+  std::string validate() const;
+};
+
+/// The tracker's answer for one image.
+struct Target {
+  bool found = false;
+  uint32_t track_id = 0;
+  float u = 0.0F;         // [px] last position where the track was seen
+  float v = 0.0F;         // [px]
+  float radius = 0.0F;    // [px] last bounding-circle radius
+  double theta_x = 0.0;   // [rad]
+  double theta_y = 0.0;   // [rad]
+  int score = 0;          // seen/unseen transitions within the history span
+  bool seen_now = false;  // the track matched a candidate in this image
+};
+
+/// The seed's blinking-light tracker. Every image: a complete bipartite graph between tracks and
+/// candidates; edges longer than match_gate and edges joining very different sizes are culled;
+/// the remaining edges are removed from the longest down unless removing one would orphan both
+/// of its ends (leaving a matching); matched tracks record "seen", the others "unseen"; orphan
+/// candidates start new tracks (their birth counts as an unseen -> seen transition). A track
+/// that is not matched but lies inside the circle of a much larger candidate (beyond the size
+/// gate) is hidden, not unseen, and records nothing: the glare on the lamp's glass is inside the
+/// lit lamp's disc, and would otherwise blink in anti-phase with it; it moves with that
+/// candidate while hidden. A track's
+/// score is the number of seen/unseen transitions within history_span. Among the tracks at or
+/// above score_threshold the largest light is returned (the lit lamp is the largest blinking
+/// thing in view; the glare on its dark glass blinks in anti-phase and, being small and marginal,
+/// flickers and out-scores it), staying with the current target while it is of similar size.
+/// No allocation after construction. Not thread-safe.
+class LightTracker {
+ public:
+  /// Throws std::invalid_argument when params.validate() fails.
+  explicit LightTracker(const TrackerParams& params = TrackerParams());
+
+  /// stamp: image time [s]. A stamp earlier than the previous one (a replay restarting) resets.
+  Target update(const std::vector<Candidate>& candidates, double stamp);
+  void reset();
+
+  const TrackerParams& params() const { return params_; }
+  int numTracks() const;
+
+  /// Read-only view of a track for tests and the debug image.
+  struct TrackView {
+    uint32_t id;
+    float u, v, radius;
+    int score;
+    bool seen_now;
+  };
+  void tracks(std::vector<TrackView>* out) const;
+
+ private:
+  struct Track {
+    bool active = false;
+    uint32_t id = 0;
+    float u = 0.0F, v = 0.0F, radius = 0.0F;
+    double theta_x = 0.0, theta_y = 0.0;
+    double last_seen = 0.0;  // [s]
+    bool seen_now = false;
+    // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
+    int head = 0;  // index of the oldest entry
+    int count = 0;
+    int transitions = 0;  // score, recomputed every image
+    int seen_in_window = 0;
+  };
+  struct Edge {
+    float length;  // [rad]
+    int16_t track;
+    int16_t cand;
+  };
+
+  void push(int ti, double stamp, uint8_t state);
+  int score(int ti) const;
+  /// Index of a much larger candidate whose circle holds the track, or -1.
+  int covered(int ti, const std::vector<Candidate>& candidates, int nc) const;
+  void expire(int ti, double now);
+  int allocateTrack(double stamp);
+
+  TrackerParams params_;
+  std::vector<Track> tracks_;
+  std::vector<double> hist_stamp_;  // [max_tracks * capacity]
+  std::vector<uint8_t> hist_seen_;
+  std::vector<Edge> edges_;
+  std::vector<int> track_degree_;
+  std::vector<int> cand_degree_;
+  std::vector<int> cand_match_;
+  std::vector<int> track_match_;
+  uint32_t next_id_ = 1;
+  uint32_t current_target_ = 0;
+  bool have_stamp_ = false;
+  double last_stamp_ = 0.0;
+  double frame_period_ = 0.0;  // [s] smoothed image interval
+};
+
+}  // namespace endurance_dock

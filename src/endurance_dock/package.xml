@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>endurance_dock</name>
+  <version>0.1.0</version>
+  <description>
+    Vision docking for the ENDURANCE AUV: blinking-light candidate extraction and tracking, spiral
+    search, lateral/vertical docking controllers and the docking state machine (ROS-free core),
+    plus benchmarks.
+  </description>
+  <maintainer email="endurance@example.org">ENDURANCE autonomy team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>benchmark</test_depend>
+</package>

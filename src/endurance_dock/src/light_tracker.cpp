@@ -1,0 +1,334 @@
+#include "endurance_dock/light_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace endurance_dock {
+
+namespace {
+constexpr int kMaxCandidates = 256;     // candidates beyond it in one image are ignored
+constexpr double kBirthOffset = 1e-6;   // [s] the virtual "unseen" entry before a track's birth
+constexpr double kStampEpsilon = 1e-6;  // [s] an entry exactly history_span old has left
+}  // namespace
+
+std::string TrackerParams::validate() const {
+  std::ostringstream os;
+  if (!(history_span >= 0.5) || !(history_span <= 60.0)) {
+    os << "history_span = " << history_span << " s is outside [0.5, 60]";
+  } else if (history_capacity < 8 || history_capacity > 4096) {
+    os << "history_capacity = " << history_capacity << " is outside [8, 4096]";
+  } else if (!(match_gate > 0.0) || !(match_gate <= M_PI)) {
+    os << "match_gate = " << match_gate << " rad is outside (0, pi]";
+  } else if (!(max_size_ratio >= 1.0) || !(max_size_ratio <= 100.0)) {
+    os << "max_size_ratio = " << max_size_ratio << " is outside [1, 100]";
+  } else if (!(min_run >= 0.0) || !(min_run <= 1.0)) {
+    os << "min_run = " << min_run << " s is outside [0, 1]";
+  } else if (score_threshold < 1 || score_threshold > 1000) {
+    os << "score_threshold = " << score_threshold << " is outside [1, 1000]";
+  } else if (max_tracks < 1 || max_tracks > 1024) {
+    os << "max_tracks = " << max_tracks << " is outside [1, 1024]";
+  }
+  return os.str();
+}
+
+LightTracker::LightTracker(const TrackerParams& params) : params_(params) {
+  const std::string error = params.validate();
+  if (!error.empty()) {
+    throw std::invalid_argument(error);
+  }
+  const auto nt = static_cast<std::size_t>(params_.max_tracks);
+  const auto cap = static_cast<std::size_t>(params_.history_capacity);
+  tracks_.assign(nt, Track());
+  hist_stamp_.assign(nt * cap, 0.0);
+  hist_seen_.assign(nt * cap, 0);
+  edges_.reserve(nt * kMaxCandidates);
+  track_degree_.assign(nt, 0);
+  track_match_.assign(nt, -1);
+  cand_degree_.assign(kMaxCandidates, 0);
+  cand_match_.assign(kMaxCandidates, -1);
+}
+
+void LightTracker::reset() {
+  for (Track& t : tracks_) {
+    t = Track();
+  }
+  have_stamp_ = false;
+  frame_period_ = 0.0;
+  current_target_ = 0;
+}
+
+int LightTracker::numTracks() const {
+  return static_cast<int>(
+      std::count_if(tracks_.begin(), tracks_.end(), [](const Track& t) { return t.active; }));
+}
+
+void LightTracker::tracks(std::vector<TrackView>* out) const {
+  out->clear();
+  for (const Track& t : tracks_) {
+    if (t.active) {
+      out->push_back(TrackView{t.id, t.u, t.v, t.radius, t.transitions, t.seen_now});
+    }
+  }
+}
+
+void LightTracker::push(int ti, double stamp, uint8_t state) {
+  Track& t = tracks_[ti];
+  const int cap = params_.history_capacity;
+  double* st = &hist_stamp_[static_cast<std::size_t>(ti) * cap];
+  uint8_t* se = &hist_seen_[static_cast<std::size_t>(ti) * cap];
+  if (t.count == cap) {
+    t.seen_in_window -= se[t.head] == 1 ? 1 : 0;
+    t.head = (t.head + 1) % cap;
+    --t.count;
+  }
+  const int pos = (t.head + t.count) % cap;
+  st[pos] = stamp;
+  se[pos] = state;
+  t.seen_in_window += state == 1 ? 1 : 0;
+  ++t.count;
+}
+
+void LightTracker::expire(int ti, double now) {
+  Track& t = tracks_[ti];
+  const int cap = params_.history_capacity;
+  const double* st = &hist_stamp_[static_cast<std::size_t>(ti) * cap];
+  const uint8_t* se = &hist_seen_[static_cast<std::size_t>(ti) * cap];
+  const double oldest_kept = now - params_.history_span + kStampEpsilon;
+  while (t.count > 0 && st[t.head] < oldest_kept) {
+    t.seen_in_window -= se[t.head] == 1 ? 1 : 0;
+    t.head = (t.head + 1) % cap;
+    --t.count;
+  }
+  if (t.seen_in_window <= 0) {
+    t.active = false;
+  }
+}
+
+int LightTracker::covered(int ti, const std::vector<Candidate>& candidates, int nc) const {
+  const Track& t = tracks_[ti];
+  const float ratio = static_cast<float>(params_.max_size_ratio);
+  for (int ci = 0; ci < nc; ++ci) {
+    const Candidate& c = candidates[ci];
+    if (c.radius + 0.5F > ratio * (t.radius + 0.5F)) {
+      const float du = c.u - t.u;
+      const float dv = c.v - t.v;
+      if (du * du + dv * dv <= c.radius * c.radius) {
+        return ci;
+      }
+    }
+  }
+  return -1;
+}
+
+int LightTracker::score(int ti) const {
+  const Track& t = tracks_[ti];
+  const int cap = params_.history_capacity;
+  const double* st = &hist_stamp_[static_cast<std::size_t>(ti) * cap];
+  const uint8_t* se = &hist_seen_[static_cast<std::size_t>(ti) * cap];
+  int transitions = 0;
+  int prev_state = -1;  // state of the last run long enough to count
+  int k = 0;
+  while (k < t.count) {
+    // One run: consecutive entries of the same seen/unseen state.
+    const int first = (t.head + k) % cap;
+    const bool seen = se[first] == 1;
+    const bool virtual_birth = se[first] == 2;
+    int last = first;
+    ++k;
+    while (k < t.count && (se[(t.head + k) % cap] == 1) == seen) {
+      last = (t.head + k) % cap;
+      ++k;
+    }
+    const double duration = st[last] - st[first] + frame_period_;
+    if (!virtual_birth && duration < params_.min_run - kStampEpsilon) {
+      continue;  // flicker: merged into its neighbours
+    }
+    const int state = seen ? 1 : 0;
+    if (prev_state >= 0 && state != prev_state) {
+      ++transitions;
+    }
+    prev_state = state;
+  }
+  return transitions;
+}
+
+int LightTracker::allocateTrack(double stamp) {
+  int slot = -1;
+  double oldest = stamp;
+  for (int i = 0; i < params_.max_tracks; ++i) {
+    if (!tracks_[i].active) {
+      slot = i;
+      break;
+    }
+    if (tracks_[i].last_seen <= oldest) {
+      oldest = tracks_[i].last_seen;
+      slot = i;
+    }
+  }
+  if (slot >= 0) {
+    tracks_[slot] = Track();
+    tracks_[slot].active = true;
+    tracks_[slot].id = next_id_++;
+    if (next_id_ == 0) {
+      next_id_ = 1;
+    }
+  }
+  return slot;
+}
+
+Target LightTracker::update(const std::vector<Candidate>& candidates, double stamp) {
+  if (!std::isfinite(stamp) || (have_stamp_ && stamp < last_stamp_)) {
+    reset();
+    if (!std::isfinite(stamp)) {
+      return Target();
+    }
+  }
+  if (have_stamp_ && stamp > last_stamp_) {
+    const double dt = stamp - last_stamp_;
+    frame_period_ = frame_period_ > 0.0 ? 0.9 * frame_period_ + 0.1 * dt : dt;
+  }
+  have_stamp_ = true;
+  last_stamp_ = stamp;
+  const int nc = std::min(static_cast<int>(candidates.size()), kMaxCandidates);
+  const int nt = params_.max_tracks;
+
+  // Complete bipartite graph, culled on angular distance and size disparity.
+  edges_.clear();
+  std::fill(track_degree_.begin(), track_degree_.end(), 0);
+  std::fill(track_match_.begin(), track_match_.end(), -1);
+  std::fill(cand_degree_.begin(), cand_degree_.begin() + nc, 0);
+  std::fill(cand_match_.begin(), cand_match_.begin() + nc, -1);
+  const double gate2 = params_.match_gate * params_.match_gate;
+  const float ratio = static_cast<float>(params_.max_size_ratio);
+  for (int ti = 0; ti < nt; ++ti) {
+    const Track& t = tracks_[ti];
+    if (!t.active) {
+      continue;
+    }
+    for (int ci = 0; ci < nc; ++ci) {
+      const Candidate& c = candidates[ci];
+      const double dx = c.theta_x - t.theta_x;
+      const double dy = c.theta_y - t.theta_y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > gate2) {
+        continue;
+      }
+      const float ra = t.radius + 0.5F;
+      const float rb = c.radius + 0.5F;
+      if (std::max(ra, rb) > ratio * std::min(ra, rb)) {
+        continue;
+      }
+      edges_.push_back(Edge{static_cast<float>(std::sqrt(d2)), static_cast<int16_t>(ti),
+                            static_cast<int16_t>(ci)});
+      ++track_degree_[ti];
+      ++cand_degree_[ci];
+    }
+  }
+  // Longest first: an edge goes unless it is the last link of both of its ends.
+  std::sort(edges_.begin(), edges_.end(),
+            [](const Edge& a, const Edge& b) { return a.length > b.length; });
+  for (const Edge& e : edges_) {
+    if (track_degree_[e.track] == 1 && cand_degree_[e.cand] == 1) {
+      track_match_[e.track] = e.cand;
+      cand_match_[e.cand] = e.track;
+    } else {
+      --track_degree_[e.track];
+      --cand_degree_[e.cand];
+    }
+  }
+
+  // Histories.
+  for (int ti = 0; ti < nt; ++ti) {
+    Track& t = tracks_[ti];
+    if (!t.active) {
+      continue;
+    }
+    const int ci = track_match_[ti];
+    t.seen_now = ci >= 0;
+    if (t.seen_now) {
+      const Candidate& c = candidates[ci];
+      t.u = c.u;
+      t.v = c.v;
+      t.radius = c.radius;
+      t.theta_x = c.theta_x;
+      t.theta_y = c.theta_y;
+      t.last_seen = stamp;
+    }
+    const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
+    if (cover >= 0) {
+      // Hidden inside a larger light: ride along with it, record nothing.
+      const Candidate& c = candidates[cover];
+      t.u = c.u;
+      t.v = c.v;
+      t.theta_x = c.theta_x;
+      t.theta_y = c.theta_y;
+    } else {
+      push(ti, stamp, t.seen_now ? 1 : 0);
+    }
+    expire(ti, stamp);
+    if (t.active) {
+      t.transitions = score(ti);
+    }
+  }
+  // Orphan candidates start tracks; the birth is an unseen -> seen transition.
+  for (int ci = 0; ci < nc; ++ci) {
+    if (cand_match_[ci] >= 0) {
+      continue;
+    }
+    const int ti = allocateTrack(stamp);
+    if (ti < 0) {
+      break;
+    }
+    Track& t = tracks_[ti];
+    const Candidate& c = candidates[ci];
+    t.u = c.u;
+    t.v = c.v;
+    t.radius = c.radius;
+    t.theta_x = c.theta_x;
+    t.theta_y = c.theta_y;
+    t.last_seen = stamp;
+    t.seen_now = true;
+    push(ti, stamp - kBirthOffset, 2);
+    push(ti, stamp, 1);
+    t.transitions = score(ti);
+  }
+
+  // Best track: the largest at or above threshold; the current target while of similar size.
+  const Track* best = nullptr;
+  const Track* current = nullptr;
+  for (const Track& t : tracks_) {
+    if (!t.active || t.transitions < params_.score_threshold) {
+      continue;
+    }
+    if (best == nullptr || t.radius > best->radius ||
+        (t.radius == best->radius && t.transitions > best->transitions)) {
+      best = &t;
+    }
+    if (t.id == current_target_) {
+      current = &t;
+    }
+  }
+  Target target;
+  if (best == nullptr) {
+    current_target_ = 0;
+    return target;
+  }
+  if (current != nullptr && (current->radius + 0.5F) * ratio >= best->radius + 0.5F) {
+    best = current;
+  }
+  current_target_ = best->id;
+  target.found = true;
+  target.track_id = best->id;
+  target.u = best->u;
+  target.v = best->v;
+  target.radius = best->radius;
+  target.theta_x = best->theta_x;
+  target.theta_y = best->theta_y;
+  target.score = best->transitions;
+  target.seen_now = best->seen_now;
+  return target;
+}
+
+}  // namespace endurance_dock
