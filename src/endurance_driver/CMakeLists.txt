@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.10)
+project(endurance_driver)
+
+add_compile_options(-std=c++17 -Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED)
+find_package(Boost REQUIRED COMPONENTS system)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS Boost
+)
+
+include_directories(include ${Boost_INCLUDE_DIRS})
+
+# ROS-free core: protocol parsers/encoders and byte transports. No ROS header in here.
+add_library(${PROJECT_NAME}_core
+  src/protocol/ascii_util.cpp
+  src/protocol/copley.cpp
+  src/protocol/json_decoder.cpp
+  src/protocol/line_framer.cpp
+  src/protocol/mip.cpp
+  src/protocol/pa500.cpp
+  src/protocol/paroscientific.cpp
+  src/protocol/pd0.cpp
+  src/protocol/psimssb.cpp
+  src/protocol/sonde.cpp
+)
+target_link_libraries(${PROJECT_NAME}_core ${Boost_LIBRARIES})
+
+add_executable(endurance_decode tools/endurance_decode.cpp)
+target_link_libraries(endurance_decode ${PROJECT_NAME}_core)
+
+if(benchmark_FOUND)
+  add_executable(bench_parsers bench/bench_parsers.cpp)
+  target_link_libraries(bench_parsers ${PROJECT_NAME}_core benchmark::benchmark)
+  install(TARGETS bench_parsers RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS endurance_decode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(yaml-cpp REQUIRED)
+  catkin_add_gtest(test_protocols
+    test/test_main.cpp
+    test/test_mip.cpp
+    test/test_pd0.cpp
+    test/test_paro.cpp
+    test/test_psimssb.cpp
+    test/test_pa500.cpp
+    test/test_sonde.cpp
+    test/test_copley.cpp
+    test/test_json_decoder.cpp
+  )
+  target_compile_definitions(test_protocols PRIVATE
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  target_link_libraries(test_protocols ${PROJECT_NAME}_core yaml-cpp)
+endif()

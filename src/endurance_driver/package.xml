@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>endurance_driver</name>
+  <version>0.1.0</version>
+  <description>
+    Device drivers of the ENDURANCE AUV: ROS-free protocol parsers and encoders (MicroStrain
+    MIP, Teledyne RDI PD0, Paroscientific Digiquartz, Kongsberg $PSIMSSB, Tritech PA500,
+    multi-parameter sonde, Copley ASCII), byte transports (serial, TCP, UDP, file replay),
+    the endurance_decode tool, and thin nodelet wrappers.
+  </description>
+  <maintainer email="endurance@example.org">ENDURANCE team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>boost</depend>
+
+  <test_depend>rosunit</test_depend>
+  <test_depend>yaml-cpp</test_depend>
+</package>

@@ -1,0 +1,333 @@
+#include "endurance_driver/protocol/mip.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace endurance_driver {
+namespace protocol {
+namespace mip {
+
+namespace {
+
+constexpr double kGaussToTesla = 1e-4;
+
+std::uint32_t readU32(const std::uint8_t* p) {
+  return (static_cast<std::uint32_t>(p[0]) << 24) | (static_cast<std::uint32_t>(p[1]) << 16) |
+         (static_cast<std::uint32_t>(p[2]) << 8) | static_cast<std::uint32_t>(p[3]);
+}
+
+std::uint16_t readU16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
+}
+
+float readFloat(const std::uint8_t* p) {
+  const std::uint32_t bits = readU32(p);
+  float f = 0.0F;
+  std::memcpy(&f, &bits, sizeof(f));
+  return f;
+}
+
+double readDouble(const std::uint8_t* p) {
+  const std::uint64_t bits = (static_cast<std::uint64_t>(readU32(p)) << 32) | readU32(p + 4);
+  double d = 0.0;
+  std::memcpy(&d, &bits, sizeof(d));
+  return d;
+}
+
+void putU32(std::vector<std::uint8_t>& v, std::uint32_t x) {
+  v.push_back(static_cast<std::uint8_t>(x >> 24));
+  v.push_back(static_cast<std::uint8_t>(x >> 16));
+  v.push_back(static_cast<std::uint8_t>(x >> 8));
+  v.push_back(static_cast<std::uint8_t>(x));
+}
+
+void putU16(std::vector<std::uint8_t>& v, std::uint16_t x) {
+  v.push_back(static_cast<std::uint8_t>(x >> 8));
+  v.push_back(static_cast<std::uint8_t>(x));
+}
+
+void putFloat(std::vector<std::uint8_t>& v, double x) {
+  const auto f = static_cast<float>(x);
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof(bits));
+  putU32(v, bits);
+}
+
+void putDouble(std::vector<std::uint8_t>& v, double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof(bits));
+  putU32(v, static_cast<std::uint32_t>(bits >> 32));
+  putU32(v, static_cast<std::uint32_t>(bits));
+}
+
+// Splits a payload into fields; false when the field lengths do not tile the payload exactly.
+bool splitFields(const std::uint8_t* payload, std::size_t len, MipPacket& packet) {
+  std::size_t pos = 0;
+  while (pos < len) {
+    const std::size_t flen = payload[pos];
+    if (flen < 2 || pos + flen > len) {
+      return false;
+    }
+    MipField field;
+    field.descriptor = payload[pos + 1];
+    field.data.assign(payload + pos + 2, payload + pos + flen);
+    packet.fields.push_back(std::move(field));
+    pos += flen;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n) {
+  std::uint8_t a = 0;
+  std::uint8_t b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a = static_cast<std::uint8_t>(a + data[i]);
+    b = static_cast<std::uint8_t>(b + a);
+  }
+  return static_cast<std::uint16_t>((a << 8) | b);
+}
+
+void MipParser::finish(Output& out) {
+  parse(out, true);
+  stats_.bytes_discarded += buf_.size();
+  buf_.clear();
+  torn_remaining_ = 0;
+}
+
+void MipParser::feed(const std::uint8_t* data, std::size_t n, Output& out) {
+  buf_.append(data, n);
+  parse(out, false);
+}
+
+void MipParser::drop(std::size_t k) {
+  stats_.bytes_discarded += k;
+  suspect_remaining_ = suspect_remaining_ > k ? suspect_remaining_ - k : 0;
+  torn_remaining_ = torn_remaining_ > k ? torn_remaining_ - k : 0;
+  buf_.consume(k);
+}
+
+void MipParser::parse(Output& out, bool flushing) {
+  while (buf_.size() >= 2) {
+    const std::uint8_t* p = buf_.data();
+    if (p[0] != kSync1 || p[1] != kSync2) {
+      // Hunt for the next sync pair; count the run of garbage once.
+      std::size_t skip = 1;
+      while (skip + 1 < buf_.size() && !(p[skip] == kSync1 && p[skip + 1] == kSync2)) {
+        ++skip;
+      }
+      if (skip + 1 >= buf_.size() && p[buf_.size() - 1] == kSync1) {
+        skip = buf_.size() - 1;  // keep a trailing 0x75, it may start the next packet
+      } else if (skip + 1 >= buf_.size()) {
+        skip = buf_.size();
+      }
+      if (!hunting_) {
+        ++stats_.resyncs;
+        hunting_ = true;
+      }
+      drop(skip);
+      continue;
+    }
+    if (buf_.size() < 4 || buf_.size() < 6u + p[3]) {
+      if (!flushing) {
+        return;  // wait for the rest of the packet
+      }
+      if (torn_remaining_ == 0) {
+        ++stats_.truncated;
+        torn_remaining_ = buf_.size() >= 4 ? 6u + p[3] : buf_.size();
+      }
+      hunting_ = false;
+      drop(1);
+      continue;
+    }
+    const std::size_t payload_len = p[3];
+    const std::size_t total = 4 + payload_len + 2;
+    const std::uint16_t expected = fletcher16(p, 4 + payload_len);
+    const std::uint16_t got = readU16(p + 4 + payload_len);
+    MipPacket packet;
+    packet.descriptor_set = p[2];
+    if (expected != got || !splitFields(p + 4, payload_len, packet)) {
+      if (expected != got) {
+        ++stats_.checksum_failures;
+      } else {
+        ++stats_.malformed;
+      }
+      // Drop only the first sync byte: a good packet may start inside this bad one.
+      hunting_ = false;
+      drop(1);
+      suspect_remaining_ = total - 1;
+      continue;
+    }
+    if (suspect_remaining_ > 0) {
+      // The previous "bad checksum" packet was in fact cut short by this good one.
+      if (stats_.checksum_failures > 0) {
+        --stats_.checksum_failures;
+      }
+      ++stats_.truncated;
+      suspect_remaining_ = 0;
+    }
+    hunting_ = false;
+    ++stats_.frames_ok;
+    if (packet.descriptor_set == kSensorDataSet) {
+      AhrsSample sample;
+      if (decodeAhrs(packet, sample)) {
+        out.ahrs.push_back(sample);
+      } else {
+        ++stats_.malformed;
+      }
+    }
+    out.packets.push_back(std::move(packet));
+    buf_.consume(total);
+  }
+}
+
+bool decodeAhrs(const MipPacket& packet, AhrsSample& out) {
+  if (packet.descriptor_set != kSensorDataSet) {
+    return false;
+  }
+  out = AhrsSample{};
+  for (const MipField& f : packet.fields) {
+    const std::uint8_t* d = f.data.data();
+    const std::size_t len = f.data.size();
+    switch (f.descriptor) {
+      case kScaledAccel:
+      case kScaledGyro:
+      case kScaledMag: {
+        if (len != 12) {
+          return false;
+        }
+        const double scale = f.descriptor == kScaledAccel ? kStandardGravity
+                             : f.descriptor == kScaledMag ? kGaussToTesla
+                                                          : 1.0;
+        std::array<double, 3> v{};
+        for (int i = 0; i < 3; ++i) {
+          v[i] = readFloat(d + 4 * i) * scale;
+        }
+        if (f.descriptor == kScaledAccel) {
+          out.accel = v;
+          out.has_accel = true;
+        } else if (f.descriptor == kScaledGyro) {
+          out.gyro = v;
+          out.has_gyro = true;
+        } else {
+          out.mag = v;
+          out.has_mag = true;
+        }
+        break;
+      }
+      case kQuaternion:
+        if (len != 16) {
+          return false;
+        }
+        for (int i = 0; i < 4; ++i) {
+          out.quaternion[i] = readFloat(d + 4 * i);
+        }
+        out.has_quaternion = true;
+        break;
+      case kInternalTimestamp:
+        if (len != 4) {
+          return false;
+        }
+        out.internal_ticks = readU32(d);
+        out.internal_time = out.internal_ticks * kInternalTickSeconds;
+        out.has_internal_time = true;
+        break;
+      case kGpsCorrelationTimestamp:
+        if (len != 12) {
+          return false;
+        }
+        out.gps_time_of_week = readDouble(d);
+        out.gps_week = readU16(d + 8);
+        out.gps_time_flags = readU16(d + 10);
+        out.has_gps_time = true;
+        break;
+      default:
+        break;  // other sensor fields are kept raw in the packet
+    }
+  }
+  return true;
+}
+
+std::vector<std::uint8_t> encodePacket(const MipPacket& packet) {
+  std::vector<std::uint8_t> out{kSync1, kSync2, packet.descriptor_set, 0};
+  std::size_t payload = 0;
+  for (const MipField& f : packet.fields) {
+    if (f.data.size() > 253) {
+      throw std::invalid_argument("mip: field data longer than 253 bytes");
+    }
+    payload += f.data.size() + 2;
+    out.push_back(static_cast<std::uint8_t>(f.data.size() + 2));
+    out.push_back(f.descriptor);
+    out.insert(out.end(), f.data.begin(), f.data.end());
+  }
+  if (payload > 255) {
+    throw std::invalid_argument("mip: payload longer than 255 bytes");
+  }
+  out[3] = static_cast<std::uint8_t>(payload);
+  putU16(out, fletcher16(out.data(), out.size()));
+  return out;
+}
+
+std::vector<std::uint8_t> encodeAhrs(const AhrsSample& s) {
+  MipPacket packet;
+  packet.descriptor_set = kSensorDataSet;
+  auto vec3 = [&packet](std::uint8_t desc, const std::array<double, 3>& v, double scale) {
+    MipField f;
+    f.descriptor = desc;
+    for (double x : v) {
+      putFloat(f.data, x / scale);
+    }
+    packet.fields.push_back(std::move(f));
+  };
+  if (s.has_accel) {
+    vec3(kScaledAccel, s.accel, kStandardGravity);
+  }
+  if (s.has_gyro) {
+    vec3(kScaledGyro, s.gyro, 1.0);
+  }
+  if (s.has_mag) {
+    vec3(kScaledMag, s.mag, kGaussToTesla);
+  }
+  if (s.has_quaternion) {
+    MipField f;
+    f.descriptor = kQuaternion;
+    for (double x : s.quaternion) {
+      putFloat(f.data, x);
+    }
+    packet.fields.push_back(std::move(f));
+  }
+  if (s.has_internal_time) {
+    MipField f;
+    f.descriptor = kInternalTimestamp;
+    putU32(f.data, s.internal_ticks);
+    packet.fields.push_back(std::move(f));
+  }
+  if (s.has_gps_time) {
+    MipField f;
+    f.descriptor = kGpsCorrelationTimestamp;
+    putDouble(f.data, s.gps_time_of_week);
+    putU16(f.data, s.gps_week);
+    putU16(f.data, s.gps_time_flags);
+    packet.fields.push_back(std::move(f));
+  }
+  return encodePacket(packet);
+}
+
+std::vector<std::uint8_t> encodePing() {
+  MipPacket packet;
+  packet.descriptor_set = kBaseCommandSet;
+  packet.fields.push_back(MipField{0x01, {}});
+  return encodePacket(packet);
+}
+
+std::vector<std::uint8_t> encodeResume() {
+  MipPacket packet;
+  packet.descriptor_set = kBaseCommandSet;
+  packet.fields.push_back(MipField{0x06, {}});
+  return encodePacket(packet);
+}
+
+}  // namespace mip
+}  // namespace protocol
+}  // namespace endurance_driver
