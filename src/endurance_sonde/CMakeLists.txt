@@ -8,7 +8,7 @@ find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
 )
 
 include_directories(include)
@@ -22,7 +22,23 @@ add_library(${PROJECT_NAME}_core
   src/spool_kinematics.cpp
 )
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS-free physical cast plant (winch servo, hanging sonde, lake bottom, altimeter) and the
+# harness that runs the profiler against it. Kept apart from the core: the plant is not the
+# controller's business.
+add_library(${PROJECT_NAME}_cast_sim
+  src/cast_plant.cpp
+  src/cast_runner.cpp
+)
+target_link_libraries(${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core)
+
+if(benchmark_FOUND)
+  add_executable(bench_sonde bench/bench_sonde.cpp)
+  target_link_libraries(bench_sonde ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
+                        benchmark::benchmark)
+  install(TARGETS bench_sonde RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+install(TARGETS ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -34,8 +50,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_height_estimator.cpp
     test/test_main.cpp
     test/test_profile_binner.cpp
+    test/test_profiler.cpp
     test/test_s_curve.cpp
     test/test_spool_kinematics.cpp
   )
   target_link_libraries(test_sonde_core ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_cast_sim test/test_cast_sim.cpp test/test_main.cpp)
+  target_link_libraries(test_cast_sim ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core)
 endif()

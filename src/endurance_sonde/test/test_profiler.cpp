@@ -1,0 +1,387 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "endurance_sonde/profiler.h"
+
+namespace endurance_sonde {
+namespace {
+// An idealised winch (first-order velocity lag) and sonde hanging straight under an ice-picked
+// vehicle; faults are injected through the public knobs. The physical plant lives in the cast
+// simulation tests; this one isolates the state machine.
+struct SimpleCast {
+  ProfilerConfig config;
+  double bottom = 20.0;        // [m]
+  double vehicle_depth = 4.0;  // [m]
+  double payout = 0.0;         // [m]
+  double rate = 0.0;           // [m/s]
+  double t = 0.0;              // [s]
+  bool altimeter_on = true;
+  bool ice_picked = true;
+  bool spooler_fault = false;
+  bool frozen = false;           // the drum does not move (snag)
+  bool slack = false;            // no cable tension (sonde resting somewhere)
+  double max_rate_seen = 0.0;    // [m/s] while paying out
+  double max_payout_seen = 0.0;  // [m]
+  bool led_seen = false;
+  unsigned images = 0;
+  SpoolCommandOut last_cmd;
+  std::unique_ptr<Profiler> profiler;
+
+  SimpleCast() {
+    config.estimator.altimeter_offset = 0.3;
+    profiler = std::make_unique<Profiler>(config);
+  }
+  void rebuild() { profiler = std::make_unique<Profiler>(config); }
+  double sondeDepth() const { return vehicle_depth + config.spooler_depth_offset + payout; }
+  double trueHeight() const { return bottom - sondeDepth() - 0.3; }
+
+  void tick(double dt = 0.05) {
+    t += dt;
+    VehicleInput v;
+    v.stamp = t;
+    v.valid = true;
+    v.ice_picked = ice_picked;
+    v.depth = vehicle_depth;
+    profiler->updateVehicle(v);
+    // 10 Hz sensors on every other tick.
+    if (std::fmod(t + 1e-9, 0.1) < 0.05) {
+      SondeSampleData s;
+      s.stamp = t;
+      s.depth = sondeDepth();
+      for (size_t k = 0; k < kInstrumentCount; ++k) s.values[k] = s.depth * (k + 1);
+      profiler->addSample(s);
+      profiler->addAltimeter(t, trueHeight(), altimeter_on);
+    }
+    SpoolerInput sp;
+    sp.stamp = t;
+    sp.valid = true;
+    sp.fault = spooler_fault;
+    sp.payout = payout;
+    sp.payout_rate = rate;
+    const double weight = slack ? 0.0 : config.sonde_wet_weight;
+    sp.motor_current = weight * profiler->kinematics().effectiveRadius(payout) /
+                       (config.motor_torque_constant * config.spool.gear_ratio);
+    last_cmd = profiler->step(sp);
+    const double cmd_rate =
+        last_cmd.mode == SpoolCommandOut::Mode::VELOCITY ? last_cmd.payout_rate : 0.0;
+    if (!frozen) {
+      rate += (cmd_rate - rate) * std::min(1.0, dt / 0.1);
+      payout += rate * dt;
+    } else {
+      rate = 0.0;
+    }
+    max_rate_seen = std::max(max_rate_seen, rate);
+    max_payout_seen = std::max(max_payout_seen, payout);
+    led_seen = led_seen || last_cmd.led_on;
+    images += last_cmd.capture_image ? 1 : 0;
+  }
+
+  // Runs until the profiler is no longer active or `until` returns true.
+  void run(double max_time, const std::function<bool()>& until = nullptr) {
+    const double end = t + max_time;
+    while (t < end && profiler->active()) {
+      tick();
+      if (until && until()) return;
+    }
+  }
+
+  bool start(const ProfileGoal& goal = ProfileGoal()) {
+    std::string error;
+    tick();
+    return profiler->startCast(goal, t, &error);
+  }
+};
+}  // namespace
+
+TEST(ProfilerGoal, DefaultsAreApplied) {
+  Profiler p;
+  ProfileGoal g;
+  ProfileGoal n;
+  ASSERT_EQ(p.validateGoal(g, &n), "");
+  EXPECT_DOUBLE_EQ(n.target_height, 1.0);
+  EXPECT_DOUBLE_EQ(n.bin_size, 0.1);
+  EXPECT_DOUBLE_EQ(n.descent_speed, p.config().default_descent_speed);
+  EXPECT_DOUBLE_EQ(n.ascent_speed, p.config().default_ascent_speed);
+  EXPECT_DOUBLE_EQ(n.max_payout, p.config().spool.cable_length - p.config().cable_reserve);
+}
+
+TEST(ProfilerGoal, BadGoalsRejectedNamingFieldAndRange) {
+  Profiler p;
+  struct Case {
+    std::function<void(ProfileGoal&)> set;
+    const char* field;
+  };
+  const Case cases[] = {
+      {[](ProfileGoal& g) { g.target_height = std::nan(""); }, "target_height"},
+      {[](ProfileGoal& g) { g.target_height = -1.0; }, "target_height"},
+      {[](ProfileGoal& g) { g.target_height = 0.1; }, "target_height"},
+      {[](ProfileGoal& g) { g.max_payout = -2.0; }, "max_payout"},
+      {[](ProfileGoal& g) { g.max_payout = 500.0; }, "max_payout"},
+      {[](ProfileGoal& g) { g.max_payout = INFINITY; }, "max_payout"},
+      {[](ProfileGoal& g) { g.descent_speed = -0.1; }, "descent_speed"},
+      {[](ProfileGoal& g) { g.descent_speed = 5.0; }, "descent_speed"},
+      {[](ProfileGoal& g) { g.ascent_speed = std::nan(""); }, "ascent_speed"},
+      {[](ProfileGoal& g) { g.bin_size = 7.0; }, "bin_size"},
+      {[](ProfileGoal& g) { g.bin_size = -0.1; }, "bin_size"},
+  };
+  for (const Case& c : cases) {
+    ProfileGoal g;
+    c.set(g);
+    std::string error;
+    EXPECT_FALSE(p.startCast(g, 0.0, &error)) << c.field;
+    EXPECT_NE(error.find(c.field), std::string::npos) << error;
+    EXPECT_NE(error.find("allowed"), std::string::npos) << error;
+    EXPECT_EQ(p.phase(), Phase::IDLE);
+  }
+}
+
+TEST(ProfilerConfigCheck, BadParameterNamed) {
+  ProfilerConfig c;
+  c.min_clearance = -1.0;
+  EXPECT_NE(validateProfilerConfig(c).find("min_clearance"), std::string::npos);
+  EXPECT_THROW(Profiler{c}, std::invalid_argument);
+  c = ProfilerConfig();
+  c.default_descent_speed = 2.0;  // above the winch limit
+  EXPECT_NE(validateProfilerConfig(c).find("default_descent_speed"), std::string::npos);
+}
+
+TEST(Profiler, NominalCastStopsAtOneMetreImagesAndStows) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.3, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  double height_at_turn = -1.0;
+  sim.run(600.0, [&] {
+    if (height_at_turn < 0.0 && sim.profiler->phase() == Phase::IMAGING)
+      height_at_turn = sim.trueHeight();
+    return false;
+  });
+  const ProfileResult& r = sim.profiler->result();
+  EXPECT_EQ(r.outcome, Outcome::SUCCEEDED) << r.message;
+  EXPECT_NEAR(height_at_turn, 1.0, 0.05);
+  EXPECT_NEAR(r.final_height, 1.0, 0.05);
+  EXPECT_EQ(r.final_estimator_state, EstimatorState::ALTIMETER_LOCKED);
+  EXPECT_EQ(r.images_taken, 11u);  // every 0.1 m over 1 m of rise, both ends
+  EXPECT_EQ(sim.images, 11u);
+  EXPECT_TRUE(sim.led_seen);
+  EXPECT_FALSE(sim.last_cmd.led_on);
+  EXPECT_EQ(sim.last_cmd.mode, SpoolCommandOut::Mode::STOP);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+  EXPECT_LE(sim.max_rate_seen, 0.25 * 1.05);
+  EXPECT_NEAR(r.deepest_depth, 20.0 - 1.3, 0.05);
+  EXPECT_EQ(r.samples, sim.profiler->binner().samples().size());
+  EXPECT_GT(r.samples, 1000u);
+  EXPECT_DOUBLE_EQ(sim.profiler->binner().filledFraction(r.start_depth, r.deepest_depth), 1.0);
+}
+
+TEST(Profiler, WaitsForAStableIcePick) {
+  SimpleCast sim;
+  sim.ice_picked = false;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(10.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+  sim.ice_picked = true;
+  sim.run(sim.config.ice_pick_stable_time + 1.0,
+          [&] { return sim.profiler->phase() == Phase::DESCENDING; });
+  EXPECT_EQ(sim.profiler->phase(), Phase::DESCENDING);
+}
+
+TEST(Profiler, IcePickTimeoutAborts) {
+  SimpleCast sim;
+  sim.config.ice_pick_timeout = 5.0;
+  sim.rebuild();
+  sim.ice_picked = false;
+  ASSERT_TRUE(sim.start());
+  sim.run(20.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_NE(sim.profiler->result().message.find("ice-pick"), std::string::npos);
+}
+
+TEST(Profiler, PreemptMidCastRetracts) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 8.0; });
+  ASSERT_GT(sim.payout, 8.0);
+  sim.profiler->requestPreempt(sim.t);
+  EXPECT_EQ(sim.profiler->phase(), Phase::RETRACTING);
+  sim.run(300.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::PREEMPTED);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+  EXPECT_LT(sim.max_payout_seen, 8.5);
+  EXPECT_EQ(sim.last_cmd.mode, SpoolCommandOut::Mode::STOP);
+}
+
+TEST(Profiler, LongTotalDropoutFallsBackToPriorSlowsAndKeepsMargin) {
+  SimpleCast sim;
+  sim.altimeter_on = false;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.3, BottomSource::KNOWN_DEPTH);
+  ASSERT_TRUE(sim.start());
+  double height_at_turn = -1.0;
+  sim.run(900.0, [&] {
+    if (height_at_turn < 0.0 && sim.profiler->phase() == Phase::IMAGING)
+      height_at_turn = sim.trueHeight();
+    return false;
+  });
+  const ProfileResult& r = sim.profiler->result();
+  EXPECT_EQ(r.outcome, Outcome::SUCCEEDED) << r.message;
+  EXPECT_EQ(r.final_estimator_state, EstimatorState::DEAD_RECKONING_ON_PRIOR);
+  EXPECT_LE(sim.max_rate_seen, sim.config.dead_reckoning_speed * 1.05);
+  // Stop height = max(1.0, clearance + 3 sigma) with sigma ~0.3 m: the margin is kept.
+  EXPECT_GT(height_at_turn, sim.config.min_clearance + 3 * 0.3 - 0.05);
+  EXPECT_NEAR(r.final_height, sim.config.min_clearance + 3 * r.final_height_sigma, 0.05);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, NoBottomEstimateHoldsThenAbortsWithConfidence) {
+  SimpleCast sim;
+  sim.altimeter_on = false;  // and no prior either
+  ASSERT_TRUE(sim.start());
+  sim.run(120.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_CONFIDENCE);
+  EXPECT_LT(sim.max_payout_seen, 0.05);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, StallOnTheWayDownRetractsThenHoldsIfStillStuck) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 5.0; });
+  sim.frozen = true;
+  sim.run(30.0, [&] { return sim.profiler->phase() == Phase::RETRACTING; });
+  EXPECT_EQ(sim.profiler->phase(), Phase::RETRACTING);
+  sim.run(60.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::FAULT_HOLD);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_STALL);
+  EXPECT_EQ(sim.last_cmd.mode, SpoolCommandOut::Mode::STOP);
+  EXPECT_FALSE(sim.last_cmd.led_on);
+  std::string error;
+  EXPECT_FALSE(sim.profiler->startCast(ProfileGoal(), sim.t, &error));
+  EXPECT_NE(error.find("FAULT_HOLD"), std::string::npos);
+}
+
+TEST(Profiler, StallFreedByTheRetryIsRecovered) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(400.0, [&] { return sim.profiler->phase() == Phase::ASCENDING && sim.payout < 10.0; });
+  sim.frozen = true;
+  sim.run(2.0);        // stall detected after the following error builds up; pause begins
+  sim.frozen = false;  // the snag lets go during the pause
+  sim.run(300.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_STALL);
+  EXPECT_NE(sim.profiler->result().message.find("recovered"), std::string::npos);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, SlackCableStopsDescentAndRetracts) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 6.0; });
+  sim.slack = true;
+  sim.run(10.0, [&] { return sim.profiler->phase() == Phase::RETRACTING; });
+  const double payout_at_detect = sim.payout;
+  sim.slack = false;
+  sim.run(300.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_STALL);
+  EXPECT_NE(sim.profiler->result().message.find("slack"), std::string::npos);
+  EXPECT_LT(payout_at_detect, 6.0 + 0.25 * 2.0);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, VehicleLeavingIcePickRetracts) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 4.0; });
+  sim.ice_picked = false;
+  sim.run(300.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, SpoolerFaultStopsEverything) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 3.0; });
+  sim.spooler_fault = true;
+  sim.tick();
+  EXPECT_EQ(sim.profiler->phase(), Phase::FAULT_HOLD);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_EQ(sim.last_cmd.mode, SpoolCommandOut::Mode::STOP);
+  EXPECT_FALSE(sim.last_cmd.led_on);
+}
+
+TEST(Profiler, MaxPayoutIsAHardLimit) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ProfileGoal goal;
+  goal.max_payout = 5.0;
+  ASSERT_TRUE(sim.start(goal));
+  sim.run(600.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_PAYOUT_LIMIT);
+  EXPECT_LE(sim.max_payout_seen, 5.0 + sim.config.arrive_tolerance);
+  EXPECT_GT(sim.max_payout_seen, 4.9);
+  EXPECT_EQ(sim.images, 0u);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, BottomShallowerThanThePriorIsNeverTouched) {
+  SimpleCast sim;
+  sim.bottom = 12.0;
+  sim.profiler->setBottomPrior(0.0, 16.0, 0.5, BottomSource::DVL_ALTITUDE);  // 4 m off
+  ASSERT_TRUE(sim.start());
+  double min_height = 1e9;
+  sim.run(600.0, [&] {
+    min_height = std::min(min_height, sim.trueHeight());
+    return false;
+  });
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::SUCCEEDED);
+  EXPECT_GT(min_height, 0.9);
+}
+
+TEST(Profiler, ManualMovesUnderTheSameLimits) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  sim.tick();
+  ManualRequest down;
+  down.mode = ManualRequest::Mode::RELATIVE;
+  down.distance = 3.0;
+  std::string error;
+  ASSERT_TRUE(sim.profiler->startManual(down, sim.t, &error)) << error;
+  sim.run(120.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::SUCCEEDED);
+  EXPECT_NEAR(sim.payout, 3.0, 0.03);
+
+  // A depth below the bottom stops at the hard limit above the estimated bottom.
+  ManualRequest deep;
+  deep.mode = ManualRequest::Mode::TO_DEPTH;
+  deep.depth = 25.0;
+  ASSERT_TRUE(sim.profiler->startManual(deep, sim.t, &error)) << error;
+  sim.run(400.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_PAYOUT_LIMIT);
+  EXPECT_GT(sim.trueHeight(), sim.config.min_clearance - 0.05);
+  EXPECT_LT(sim.trueHeight(), sim.config.min_clearance + 0.3);
+
+  ManualRequest bad;
+  bad.mode = ManualRequest::Mode::RELATIVE;
+  bad.distance = std::nan("");
+  EXPECT_FALSE(sim.profiler->startManual(bad, sim.t, &error));
+  EXPECT_NE(error.find("distance"), std::string::npos);
+
+  ManualRequest stow;
+  stow.mode = ManualRequest::Mode::STOW;
+  ASSERT_TRUE(sim.profiler->startManual(stow, sim.t, &error)) << error;
+  sim.run(400.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::SUCCEEDED);
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+}  // namespace endurance_sonde
