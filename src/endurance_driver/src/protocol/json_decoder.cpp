@@ -21,7 +21,7 @@ std::string jsonNumber(double v) {
     return "null";
   }
   char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  std::snprintf(buf, sizeof(buf), "%.15g", v);
   return buf;
 }
 
@@ -199,21 +199,29 @@ class PsimssbJson : public JsonDecoder {
     std::vector<psimssb::UsblFix> v;
     parser_.feed(d, n, v);
     for (const auto& f : v) {
-      double fx = 0;
-      double fy = 0;
-      double fz = 0;
-      f.toFlu(&fx, &fy, &fz);
-      out << Obj()
-                 .str("type", "usbl_fix")
-                 .num("instrument_time_of_day", f.has_time ? f.utc_time_of_day : NAN)
-                 .str("transponder_id", f.transponder)
-                 .integer("status", f.status_ok ? 0 : 1)
-                 .str("error_code", f.error_code)
-                 .str("coordinate_system", std::string(1, f.coord_system))
-                 .str("orientation", std::string(1, f.orientation))
-                 .str("filter", std::string(1, f.filter))
-                 .raw("position", Obj().num("x", fx).num("y", fy).num("z", fz).str())
-                 .num("range", std::sqrt(f.x * f.x + f.y * f.y + f.depth * f.depth))
+      Obj j;
+      j.str("type", "usbl_fix")
+          .num("instrument_time_of_day", f.has_time ? f.utc_time_of_day : NAN)
+          .str("transponder_id", f.transponder)
+          .integer("status", f.status_ok ? 0 : 1)
+          .str("error_code", f.error_code)
+          .str("coordinate_system", std::string(1, f.coord_system))
+          .str("orientation", std::string(1, f.orientation))
+          .str("filter", std::string(1, f.filter))
+          .num("x", f.x)
+          .num("y", f.y)
+          .num("depth", f.depth);
+      if (f.coord_system == 'C' && f.orientation == 'H') {
+        // FLU (usbl_link) only where the sentence is in the transceiver's own axes.
+        double fx = 0;
+        double fy = 0;
+        double fz = 0;
+        f.toFlu(&fx, &fy, &fz);
+        j.raw("position", Obj().num("x", fx).num("y", fy).num("z", fz).str());
+      }
+      out << j.num("range", f.coord_system == 'C'
+                                ? std::sqrt(f.x * f.x + f.y * f.y + f.depth * f.depth)
+                                : NAN)
                  .num("expected_accuracy", f.expected_accuracy)
                  .str()
           << '\n';
