@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.10)
+project(endurance_nav)
+
+add_compile_options(-std=c++17 -Wall -Wextra -Werror)
+if(NOT CMAKE_BUILD_TYPE)
+  # The filter's predict step is the hot path of replays and benchmarks.
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS EIGEN3
+)
+
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: no ROS header anywhere in these sources.
+add_library(${PROJECT_NAME}_core
+  src/checkpoint.cpp
+  src/depth_fusion.cpp
+  src/nav_filter.cpp
+  src/odom_filter.cpp
+  src/synthetic_mission.cpp
+  src/usbl_aiding.cpp
+  src/water_density.cpp
+)
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+
+if(benchmark_FOUND)
+  add_executable(bench_nav bench/bench_nav.cpp)
+  target_link_libraries(bench_nav ${PROJECT_NAME}_core benchmark::benchmark)
+  install(TARGETS bench_nav RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+# Core-level Monte-Carlo of the navigation figures (plain executable, prints BENCH lines).
+add_executable(bench_nav_monte_carlo bench/bench_nav_monte_carlo.cpp)
+target_link_libraries(bench_nav_monte_carlo ${PROJECT_NAME}_core)
+install(TARGETS bench_nav_monte_carlo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_core_test
+    test/test_checkpoint.cpp
+    test/test_depth_fusion.cpp
+    test/test_main.cpp
+    test/test_nav_filter.cpp
+    test/test_odom_filter.cpp
+    test/test_usbl_aiding.cpp
+    test/test_water_density.cpp
+  )
+  if(TARGET ${PROJECT_NAME}_core_test)
+    target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core)
+  endif()
+endif()

@@ -1,0 +1,129 @@
+// The navigation filter: AHRS + DVL dead reckoning in odom, depth from two pressure sensors, USBL
+// fixes correcting map -> odom. ROS-free; the nodelet and the replay tool are thin wrappers.
+//
+// Data flow (all times are times of validity):
+//  - addImu():      predicts the OdomFilter (accelerometers, AHRS attitude), records the odom state
+//                   history used to place USBL fixes at their own time, and times out pending
+//                   fixes. The attitude and rate of the latest sample are used by the other inputs.
+//  - addDvl():      bottom-track velocity, instrument frame -> base_link (mounting rotation, minus
+//                   the lever-arm term w x r) -> map with the attitude; needs >= min_beams valid
+//                   beams and an altitude within [min_altitude, max_altitude] (the seed lost lock
+//                   on bubbles and below the DVL's minimum range); 3-beam solutions are inflated.
+//  - addPressure(): DepthFusion checks, then a z update.
+//  - addUsbl():     UsblAiding (see usbl_aiding.h) with the odom state at the fix's time.
+// Decided USBL fixes are queued; takeFixReports() drains them.
+#pragma once
+
+#include "endurance_nav/depth_fusion.h"
+#include "endurance_nav/odom_filter.h"
+#include "endurance_nav/types.h"
+#include "endurance_nav/usbl_aiding.h"
+#include "endurance_nav/water_density.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace endurance_nav {
+
+struct DvlConfig {
+  Eigen::Vector3d lever_arm = Eigen::Vector3d(0.0, 0.0, -0.3);   // [m] dvl_link in base_link
+  Eigen::Quaterniond mounting = Eigen::Quaterniond::Identity();  // dvl_link in base_link
+  int min_beams = 3;
+  double min_altitude = 0.5;    // [m] below: inside the DVL's minimum range
+  double max_altitude = 100.0;  // [m]
+  double max_speed = 3.0;       // [m/s] implausible solutions are dropped
+  double three_beam_inflation = 1.5;
+
+  void validate() const;
+};
+
+struct NavFilterConfig {
+  OdomFilterConfig odom;
+  DepthFusionConfig depth;
+  UsblConfig usbl;
+  DvlConfig dvl;
+  WaterColumn water;                                           // default fresh water, 1000 kg/m^3
+  Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();  // [m] map (melt hole)
+  double initial_horizontal_sigma = 0.5;                       // [m]
+  double max_imu_step = 0.1;         // [s] longer gaps are integrated in sub-steps
+  double max_imu_gap = 5.0;          // [s] beyond this the gap is bridged at constant velocity
+  double max_measurement_lag = 0.5;  // [s] DVL/pressure older than the filter time are dropped
+  double history_interval = 0.05;    // [s] odom history spacing for USBL fixes
+  double dvl_lock_timeout = 2.0;     // [s]
+  double aided_timeout = 60.0;       // [s]
+  double restore_speed_sigma = 0.1;  // [m/s] unknown motion while the filter was not running
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+/// Everything needed to resume after a restart.
+struct Checkpoint {
+  double stamp = 0.0;  // [s]
+  OdomFilter::State state = OdomFilter::State::Zero();
+  OdomFilter::Covariance covariance = OdomFilter::Covariance::Identity();
+  double distance = 0.0;
+  UsblAiding::Persisted usbl{Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(), 0.0,
+                             Eigen::Matrix2d::Zero(), -1.0};
+  std::uint32_t fixes_accepted = 0;
+  std::uint32_t fixes_rejected = 0;
+};
+
+/// Writes atomically (temporary file in the same directory, fsync, rename). Returns false and
+/// sets *error on failure.
+bool writeCheckpoint(const std::string& path, const Checkpoint& checkpoint, std::string* error);
+/// Reads a checkpoint; returns false and sets *error naming the bad field.
+bool readCheckpoint(const std::string& path, Checkpoint* checkpoint, std::string* error);
+
+class NavFilter {
+ public:
+  explicit NavFilter(const NavFilterConfig& config);
+
+  /// (Re)starts at `position` [m] map with horizontal 1-sigma `horizontal_sigma` [m].
+  void initialize(double stamp, const Eigen::Vector3d& position, double horizontal_sigma);
+  bool initialized() const { return initialized_; }
+
+  void addImu(const ImuSample& sample);
+  bool addDvl(const DvlSample& sample);
+  bool addPressure(const PressureSample& sample);
+  void addUsbl(const UsblFix& fix);
+  std::vector<FixReport> takeFixReports();
+
+  NavState state() const;
+  double stamp() const { return stamp_; }
+  const OdomFilter& odom() const { return odom_; }
+
+  Checkpoint checkpoint() const;
+  /// Resumes from `checkpoint` at time `now` [s]: constant-velocity extrapolation over the time
+  /// lost, covariance inflated by restore_speed_sigma over that time.
+  void restore(const Checkpoint& checkpoint, double now);
+
+ private:
+  OdomSnapshot snapshotNow() const;
+  bool snapshotAt(double stamp, OdomSnapshot* out) const;
+  void recordHistory(bool force);
+  void handleReports(const std::vector<FixReport>& reports);
+
+  NavFilterConfig config_;
+  OdomFilter odom_;
+  DepthFusion depth_;
+  UsblAiding usbl_;
+  bool initialized_ = false;
+  bool have_imu_ = false;
+  double stamp_ = 0.0;
+  Eigen::Quaterniond attitude_ = Eigen::Quaterniond::Identity();
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_ = Eigen::Vector3d(0.0, 0.0, 9.80665);
+  double last_dvl_stamp_ = -1e300;
+  double last_flush_stamp_ = -1e300;
+  std::deque<OdomSnapshot> history_;
+  std::vector<FixReport> reports_;
+  NavStatus counters_;
+};
+
+}  // namespace endurance_nav

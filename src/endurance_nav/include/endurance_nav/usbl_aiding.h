@@ -1,0 +1,186 @@
+// USBL aiding: each fix corrects the map -> odom offset, odom stays continuous.
+//
+// Algorithm
+// ---------
+// 1. Geometry. A fix gives the transponder's position p_rel in the transceiver frame (usbl_link)
+//    and the slant range r. With the vehicle attitude R (base_link -> map) and depth z at the fix's
+//    time of validity (from the odom state history), the transceiver-to-transponder vector in map
+//    is d = R (R_bu p_rel). Its vertical component is discarded (the acoustic waveguide between the
+//    ice and the halocline makes it unusable): the known depth difference dz between the
+//    transponder (surveyed, `transponder_position`) and the transceiver replaces it, and the
+//    horizontal part keeps the measured bearing with the length sqrt(r^2 - dz^2). The vehicle's
+//    map position is then p = T - d_xy - (R r_bu)_xy. The error model is isotropic horizontal
+//    sigma = sigma_constant + sigma_per_range * r (seed: 0.9 m + 0.019 x range).
+// 2. State. The offset o = p_map - p_odom (xy) is a 2-D random walk whose increments are exactly
+//    the dead-reckoning covariance growth of the odom filter between two times (read from the
+//    state history), so fusion accounts for the accumulated drift and for the USBL error. A fix
+//    measures o(t_k) = p_fix - p_odom(t_k) ("displacement compensation": the odom history gives
+//    where DR put the vehicle at the fix's own time of validity). A fix older than the newest
+//    fused one is applied as a measurement of o at the newest time with its noise increased by
+//    the DR growth in between, which is exact for a random walk; fixes older than the history are
+//    rejected.
+// 3. Gate. Innovation nu = o_meas - o_hat, statistic nu^T (cap(P) + R)^-1 nu against chi2(2). The
+//    offset covariance P used in the gate is capped (largest eigenvalue <= gate_cap_sigma^2) so a
+//    long dead-reckoned stretch cannot open the gate wide enough to admit a multipath offset; the
+//    fusion itself uses the uncapped P.
+// 4. Geometry mask. Fixes taken while the estimated vehicle position lies in a configured
+//    no-trust polygon (shallow margins, glacier face) or within `clearance` of a reflector segment
+//    (the glacier face line) are rejected.
+// 5. Consistency across consecutive fixes. A fix that passes the gate is held (pending) until
+//    `confirm_count` later fixes have arrived or `hold_timeout` has passed. Then the window of
+//    gated fixes around it (up to `window_size`, within `window_time`) is tested: their
+//    information-weighted mean offset o_bar (covariance R_bar) is compared with the estimate
+//    before the window, (o_bar - o_prior)^T (cap(P_prior) + R_bar)^-1 (o_bar - o_prior) against
+//    `bias_chi2`. White USBL noise averages out in o_bar; a systematic multipath offset does not,
+//    so a run of fixes that agree with each other but not with dead reckoning is rejected as a
+//    bias even when each fix alone passed the gate. Held fixes are fused at their own time of
+//    validity (step 2), so the delay costs latency, not accuracy.
+// 6. Bearing dependence. Multipath depends on the bearing from the transponder: after
+//    `sector_distrust_count` bias rejections in one bearing sector, fixes from that sector are
+//    rejected for `sector_memory` seconds.
+// 7. Re-acquisition. If the capped gate has rejected `reacquire_count` consecutive fixes while the
+//    true offset covariance exceeds the cap (the estimate may really have drifted, e.g. after a
+//    long DVL outage), and those fixes, all outside the mask, agree with each other and with the
+//    uncapped covariance, they are fused together.
+#pragma once
+
+#include "endurance_nav/types.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <deque>
+#include <vector>
+
+namespace endurance_nav {
+
+struct NoTrustPolygon {
+  std::vector<Eigen::Vector2d> vertices;  // [m] map, at least 3, either winding
+};
+
+struct Reflector {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();  // [m] map, segment end points
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  double clearance = 50.0;  // [m] fixes are not trusted this close to the segment
+};
+
+struct UsblConfig {
+  Eigen::Vector3d transponder_position = Eigen::Vector3d(0.0, 0.0, -8.0);  // [m] map
+  Eigen::Vector3d lever_arm = Eigen::Vector3d::Zero();  // [m] usbl_link origin in base_link
+  Eigen::Quaterniond mounting = Eigen::Quaterniond::Identity();  // usbl_link in base_link
+  double sigma_constant = 0.9;                                   // [m]
+  double sigma_per_range = 0.019;                                // [-]
+  double min_range = 0.5;                                        // [m]
+  double max_range = 2000.0;                                     // [m]
+  double gate_chi2 = 13.82;                                      // 2 dof, 99.9 %
+  double gate_cap_sigma = 3.0;  // [m] cap on the DR 1-sigma used in gates
+  double bias_chi2 = 13.82;     // 2 dof, 99.9 %
+  int window_size = 8;
+  double window_time = 60.0;  // [s]
+  int confirm_count = 4;
+  double hold_timeout = 30.0;  // [s]
+  double max_fix_age = 60.0;   // [s] older fixes are rejected
+  int sector_count = 12;
+  int sector_distrust_count = 2;
+  double sector_memory = 300.0;  // [s]
+  int reacquire_count = 8;
+  std::vector<NoTrustPolygon> no_trust_zones;
+  std::vector<Reflector> reflectors;
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+/// The odom filter's state at one time, from the history buffer.
+struct OdomSnapshot {
+  double stamp = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();       // [m] base_link in odom
+  Eigen::Matrix2d covariance_xy = Eigen::Matrix2d::Zero();  // [m^2] odom horizontal covariance
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+};
+
+/// Result of the fix geometry (step 1).
+struct FixGeometry {
+  bool valid = false;
+  Eigen::Vector2d vehicle_xy = Eigen::Vector2d::Zero();  // [m] map
+  double range = 0.0;                                    // [m] slant
+  double bearing = 0.0;  // [rad] from the transponder to the vehicle, ENU
+  double sigma = 0.0;    // [m]
+};
+
+FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
+                               const Eigen::Quaterniond& attitude, double vehicle_z);
+
+class UsblAiding {
+ public:
+  explicit UsblAiding(const UsblConfig& config);
+
+  /// Starts the offset at `offset` [m] with covariance [m^2], referenced to `at`.
+  void reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& covariance,
+             const OdomSnapshot& at);
+
+  /// Processes one fix. `at_fix` is the odom state at the fix's time of validity, `now` the
+  /// newest. Returns every fix decided by this call (this one if rejected at once, and earlier
+  /// pending ones whose window is now complete).
+  std::vector<FixReport> addFix(const UsblFix& fix, const OdomSnapshot& at_fix,
+                                const OdomSnapshot& now);
+  /// Decides pending fixes whose hold timed out.
+  std::vector<FixReport> flush(const OdomSnapshot& now);
+
+  Eigen::Vector2d offset() const { return offset_; }
+  /// [m^2] offset covariance propagated to `now`.
+  Eigen::Matrix2d covariance(const OdomSnapshot& now) const;
+  double lastAcceptedStamp() const { return last_accepted_stamp_; }
+  std::size_t pendingCount() const;
+
+  /// Offset filter state for checkpoints.
+  struct Persisted {
+    Eigen::Vector2d offset;
+    Eigen::Matrix2d covariance;
+    double ref_stamp;
+    Eigen::Matrix2d ref_odom_covariance;
+    double last_accepted_stamp;
+  };
+  Persisted persisted() const;
+  void restorePersisted(const Persisted& persisted);
+
+ private:
+  struct Candidate {
+    FixReport report;
+    Eigen::Vector2d offset_measurement;
+    Eigen::Matrix2d noise;
+    Eigen::Matrix2d odom_covariance;  // odom xy covariance at the fix's time
+    Eigen::Vector2d prior_offset;     // estimate when the fix arrived
+    Eigen::Matrix2d prior_covariance;
+    double arrival = 0.0;
+    bool decided = false;
+  };
+
+  Eigen::Matrix2d propagatedCovariance(const Eigen::Matrix2d& odom_cov_at) const;
+  bool inMask(const Eigen::Vector2d& xy) const;
+  int sectorOf(double bearing) const;
+  bool sectorDistrusted(int sector, double stamp) const;
+  void fuse(const Eigen::Vector2d& z, const Eigen::Matrix2d& r, double stamp,
+            const Eigen::Matrix2d& odom_cov_at);
+  void decide(std::size_t index, std::vector<FixReport>* out);
+  std::vector<FixReport> decideReady(const OdomSnapshot& now);
+  void tryReacquire(std::vector<FixReport>* out);
+
+  UsblConfig config_;
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance_ = Eigen::Matrix2d::Identity();  // at ref_stamp_
+  double ref_stamp_ = 0.0;
+  Eigen::Matrix2d ref_odom_covariance_ = Eigen::Matrix2d::Zero();
+  double last_accepted_stamp_ = -1.0;
+  std::deque<Candidate> candidates_;         // gated fixes, recent, in stamp order
+  std::deque<Candidate> recent_rejections_;  // consecutive gate/bias rejections
+  std::vector<std::deque<double>> sector_bias_stamps_;
+  std::vector<double> sector_distrust_until_;
+};
+
+/// Largest-eigenvalue cap of a 2x2 covariance (shape kept).
+Eigen::Matrix2d capCovariance(const Eigen::Matrix2d& covariance, double max_sigma);
+/// Projection of a symmetric 2x2 matrix onto the positive semi-definite cone.
+Eigen::Matrix2d clampPsd(const Eigen::Matrix2d& m);
+
+}  // namespace endurance_nav

@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>endurance_nav</name>
+  <version>0.1.0</version>
+  <description>
+    ENDURANCE AUV navigation: AHRS + DVL dead reckoning in a linear Kalman filter, depth from two
+    cross-checked pressure sensors through a water-density model, gated USBL aiding robust to
+    multipath, checkpoint/resume, offline re-navigation from bags.
+  </description>
+  <maintainer email="endurance@example.org">ENDURANCE team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
+  <test_depend>rosunit</test_depend>
+</package>

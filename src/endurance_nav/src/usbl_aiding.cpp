@@ -1,0 +1,447 @@
+#include "endurance_nav/usbl_aiding.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace endurance_nav {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void requireRange(double value, double lo, double hi, const char* name) {
+  if (!(value >= lo && value <= hi)) {
+    throw std::invalid_argument(std::string("usbl aiding: ") + name + " must be in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                                std::to_string(value));
+  }
+}
+
+/// chi-square quantile at 99.9 % (Wilson-Hilferty), good to a few percent for dof >= 2.
+double chi2Quantile999(int dof) {
+  const double k = static_cast<double>(std::max(dof, 1));
+  const double z = 3.090;
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - a + z * std::sqrt(a), 3);
+}
+
+double mahalanobis2(const Eigen::Vector2d& v, const Eigen::Matrix2d& s) {
+  const double det = s.determinant();
+  if (!(det > 0.0)) return std::numeric_limits<double>::infinity();
+  return v.dot(s.inverse() * v);
+}
+
+/// Closed-form eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending).
+void symmetricEigen2(const Eigen::Matrix2d& m, Eigen::Vector2d* values, Eigen::Matrix2d* vectors) {
+  const double a = m(0, 0), b = 0.5 * (m(0, 1) + m(1, 0)), c = m(1, 1);
+  const double mean = 0.5 * (a + c);
+  const double radius = std::hypot(0.5 * (a - c), b);
+  *values = Eigen::Vector2d(mean - radius, mean + radius);
+  Eigen::Vector2d v_max;
+  if (std::abs(b) > 1e-15 * (std::abs(a) + std::abs(c) + 1e-300)) {
+    v_max = Eigen::Vector2d((*values)(1) - c, b).normalized();
+  } else {
+    v_max = a >= c ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
+  }
+  vectors->col(1) = v_max;
+  vectors->col(0) = Eigen::Vector2d(-v_max.y(), v_max.x());
+}
+
+bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+const char* verdictName(FixVerdict verdict) {
+  switch (verdict) {
+    case FixVerdict::kAccepted:
+      return "accepted";
+    case FixVerdict::kPending:
+      return "pending";
+    case FixVerdict::kRejectedGate:
+      return "rejected_gate";
+    case FixVerdict::kRejectedBias:
+      return "rejected_bias";
+    case FixVerdict::kRejectedZone:
+      return "rejected_zone";
+    case FixVerdict::kRejectedOld:
+      return "rejected_old";
+    case FixVerdict::kRejectedInvalid:
+      return "rejected_invalid";
+  }
+  return "unknown";
+}
+
+Eigen::Matrix2d clampPsd(const Eigen::Matrix2d& m) {
+  Eigen::Vector2d ev;
+  Eigen::Matrix2d vec;
+  symmetricEigen2(m, &ev, &vec);
+  ev = ev.cwiseMax(0.0);
+  return vec * ev.asDiagonal() * vec.transpose();
+}
+
+Eigen::Matrix2d capCovariance(const Eigen::Matrix2d& covariance, double max_sigma) {
+  Eigen::Vector2d ev;
+  Eigen::Matrix2d vec;
+  symmetricEigen2(covariance, &ev, &vec);
+  ev = ev.cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
+  return vec * ev.asDiagonal() * vec.transpose();
+}
+
+void UsblConfig::validate() const {
+  if (!transponder_position.allFinite()) {
+    throw std::invalid_argument("usbl aiding: transponder_position must be finite");
+  }
+  if (!lever_arm.allFinite() || lever_arm.norm() > 10.0) {
+    throw std::invalid_argument("usbl aiding: lever_arm must be finite and within 10 m");
+  }
+  if (!mounting.coeffs().allFinite() || std::abs(mounting.norm() - 1.0) > 1e-3) {
+    throw std::invalid_argument("usbl aiding: mounting must be a unit quaternion");
+  }
+  requireRange(sigma_constant, 0.01, 100.0, "sigma_constant");
+  requireRange(sigma_per_range, 0.0, 1.0, "sigma_per_range");
+  requireRange(min_range, 0.0, 100.0, "min_range");
+  requireRange(max_range, min_range + 1.0, 20000.0, "max_range");
+  requireRange(gate_chi2, 1.0, 1000.0, "gate_chi2");
+  requireRange(gate_cap_sigma, 0.1, 1000.0, "gate_cap_sigma");
+  requireRange(bias_chi2, 1.0, 1000.0, "bias_chi2");
+  requireRange(window_size, 1, 100, "window_size");
+  requireRange(window_time, 1.0, 3600.0, "window_time");
+  requireRange(confirm_count, 0, 50, "confirm_count");
+  requireRange(hold_timeout, 0.0, 600.0, "hold_timeout");
+  requireRange(max_fix_age, 0.1, 3600.0, "max_fix_age");
+  requireRange(sector_count, 1, 360, "sector_count");
+  requireRange(sector_distrust_count, 1, 1000, "sector_distrust_count");
+  requireRange(sector_memory, 0.0, 36000.0, "sector_memory");
+  requireRange(reacquire_count, 2, 1000, "reacquire_count");
+  for (std::size_t i = 0; i < no_trust_zones.size(); ++i) {
+    if (no_trust_zones[i].vertices.size() < 3) {
+      throw std::invalid_argument("usbl aiding: no_trust_zones[" + std::to_string(i) +
+                                  "] needs at least 3 vertices");
+    }
+    for (const auto& v : no_trust_zones[i].vertices) {
+      if (!v.allFinite()) {
+        throw std::invalid_argument("usbl aiding: no_trust_zones[" + std::to_string(i) +
+                                    "] has a non-finite vertex");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < reflectors.size(); ++i) {
+    if (!reflectors[i].a.allFinite() || !reflectors[i].b.allFinite() ||
+        !(reflectors[i].clearance >= 0.0 && reflectors[i].clearance <= 10000.0)) {
+      throw std::invalid_argument("usbl aiding: reflectors[" + std::to_string(i) +
+                                  "] needs finite end points and clearance in [0, 10000] m");
+    }
+  }
+}
+
+FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
+                               const Eigen::Quaterniond& attitude, double vehicle_z) {
+  FixGeometry g;
+  if (!fix.relative_position.allFinite() || !std::isfinite(fix.range) ||
+      !std::isfinite(vehicle_z) || !attitude.coeffs().allFinite()) {
+    return g;
+  }
+  const double range = fix.range > 0.0 ? fix.range : fix.relative_position.norm();
+  if (range < config.min_range || range > config.max_range) return g;
+  g.range = range;
+  g.sigma = config.sigma_constant + config.sigma_per_range * range;
+  const Eigen::Vector3d d = attitude * (config.mounting * fix.relative_position);
+  const Eigen::Vector3d arm = attitude * config.lever_arm;
+  const double dz = config.transponder_position.z() - (vehicle_z + arm.z());
+  // A slant range shorter than the known depth difference (beyond the range noise) is impossible.
+  if (range < std::abs(dz) - 3.0 * g.sigma) return g;
+  const double horizontal = std::sqrt(std::max(range * range - dz * dz, 0.0));
+  const Eigen::Vector2d dxy = d.head<2>();
+  const double n = dxy.norm();
+  Eigen::Vector2d direction = Eigen::Vector2d::Zero();
+  if (n > 1e-6) {
+    direction = dxy / n;
+  } else if (horizontal > g.sigma) {
+    return g;  // a long horizontal range with no bearing: inconsistent
+  }
+  g.vehicle_xy = config.transponder_position.head<2>() - direction * horizontal - arm.head<2>();
+  g.bearing = std::atan2(-direction.y(), -direction.x());
+  g.valid = g.vehicle_xy.allFinite();
+  return g;
+}
+
+UsblAiding::UsblAiding(const UsblConfig& config) : config_(config) {
+  config_.validate();
+  sector_bias_stamps_.resize(static_cast<std::size_t>(config_.sector_count));
+  sector_distrust_until_.assign(static_cast<std::size_t>(config_.sector_count), -1e300);
+}
+
+void UsblAiding::reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& covariance,
+                       const OdomSnapshot& at) {
+  offset_ = offset;
+  covariance_ = covariance;
+  ref_stamp_ = at.stamp;
+  ref_odom_covariance_ = at.covariance_xy;
+  candidates_.clear();
+  recent_rejections_.clear();
+}
+
+Eigen::Matrix2d UsblAiding::propagatedCovariance(const Eigen::Matrix2d& odom_cov_at) const {
+  // The DR covariance only grows between two times in the absence of absolute horizontal
+  // measurements, so |difference| is the random-walk increment either way in time.
+  const Eigen::Matrix2d diff = odom_cov_at - ref_odom_covariance_;
+  return covariance_ + clampPsd(diff.trace() >= 0.0 ? diff : Eigen::Matrix2d(-diff));
+}
+
+Eigen::Matrix2d UsblAiding::covariance(const OdomSnapshot& now) const {
+  return propagatedCovariance(now.covariance_xy);
+}
+
+std::size_t UsblAiding::pendingCount() const {
+  return static_cast<std::size_t>(std::count_if(candidates_.begin(), candidates_.end(),
+                                                [](const Candidate& c) { return !c.decided; }));
+}
+
+bool UsblAiding::inMask(const Eigen::Vector2d& xy) const {
+  for (const auto& zone : config_.no_trust_zones) {
+    if (pointInPolygon(xy, zone.vertices)) return true;
+  }
+  for (const auto& r : config_.reflectors) {
+    if (distanceToSegment(xy, r.a, r.b) < r.clearance) return true;
+  }
+  return false;
+}
+
+int UsblAiding::sectorOf(double bearing) const {
+  double b = std::fmod(bearing + 2.0 * kPi, 2.0 * kPi);
+  const int s = static_cast<int>(b / (2.0 * kPi) * config_.sector_count);
+  return std::clamp(s, 0, config_.sector_count - 1);
+}
+
+bool UsblAiding::sectorDistrusted(int sector, double stamp) const {
+  return stamp < sector_distrust_until_[static_cast<std::size_t>(sector)];
+}
+
+void UsblAiding::fuse(const Eigen::Vector2d& z, const Eigen::Matrix2d& r, double stamp,
+                      const Eigen::Matrix2d& odom_cov_at) {
+  Eigen::Matrix2d p;
+  Eigen::Matrix2d noise = r;
+  if (stamp >= ref_stamp_) {
+    p = propagatedCovariance(odom_cov_at);
+    ref_stamp_ = stamp;
+    ref_odom_covariance_ = odom_cov_at;
+  } else {
+    // Out of sequence: o(ref) = o(t_k) + w, so z measures o(ref) with the drift increment added.
+    p = covariance_;
+    noise += clampPsd(ref_odom_covariance_ - odom_cov_at);
+  }
+  const Eigen::Matrix2d gain = p * (p + noise).inverse();
+  offset_ += gain * (z - offset_);
+  covariance_ = p - gain * p;
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
+  last_accepted_stamp_ = std::max(last_accepted_stamp_, stamp);
+}
+
+std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot& at_fix,
+                                          const OdomSnapshot& now) {
+  std::vector<FixReport> out;
+  FixReport report;
+  report.stamp = fix.stamp;
+  if (!std::isfinite(fix.stamp) || now.stamp - fix.stamp > config_.max_fix_age) {
+    report.verdict = FixVerdict::kRejectedOld;
+    out.push_back(report);
+    return out;
+  }
+  const FixGeometry g = computeFixGeometry(config_, fix, at_fix.attitude, at_fix.position.z());
+  report.range = g.range;
+  report.sigma = g.sigma;
+  if (!g.valid) {
+    report.verdict = FixVerdict::kRejectedInvalid;
+    out.push_back(report);
+    return out;
+  }
+  report.position = g.vehicle_xy;
+  report.bearing = g.bearing;
+  const Eigen::Vector2d odom_xy = at_fix.position.head<2>();
+  const Eigen::Vector2d z = g.vehicle_xy - odom_xy;
+  const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * g.sigma * g.sigma;
+  const Eigen::Matrix2d prior = propagatedCovariance(at_fix.covariance_xy);
+  report.innovation = z - offset_;
+  report.gate_statistic =
+      mahalanobis2(report.innovation, capCovariance(prior, config_.gate_cap_sigma) + r);
+
+  Candidate c;
+  c.report = report;
+  c.offset_measurement = z;
+  c.noise = r;
+  c.odom_covariance = at_fix.covariance_xy;
+  c.prior_offset = offset_;
+  c.prior_covariance = prior;
+  c.arrival = now.stamp;
+
+  if (inMask(odom_xy + offset_)) {
+    c.report.verdict = FixVerdict::kRejectedZone;
+    out.push_back(c.report);
+  } else if (sectorDistrusted(sectorOf(g.bearing), fix.stamp)) {
+    c.report.verdict = FixVerdict::kRejectedBias;
+    out.push_back(c.report);
+  } else if (!(report.gate_statistic <= config_.gate_chi2)) {
+    c.report.verdict = FixVerdict::kRejectedGate;
+    c.decided = true;
+    out.push_back(c.report);
+    recent_rejections_.push_back(c);
+    tryReacquire(&out);
+  } else {
+    auto pos = std::upper_bound(
+        candidates_.begin(), candidates_.end(), fix.stamp,
+        [](double stamp, const Candidate& other) { return stamp < other.report.stamp; });
+    candidates_.insert(pos, c);
+  }
+  auto decided = decideReady(now);
+  out.insert(out.end(), decided.begin(), decided.end());
+  return out;
+}
+
+std::vector<FixReport> UsblAiding::flush(const OdomSnapshot& now) { return decideReady(now); }
+
+std::vector<FixReport> UsblAiding::decideReady(const OdomSnapshot& now) {
+  std::vector<FixReport> out;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    if (candidates_[i].decided) continue;
+    const auto later = static_cast<int>(candidates_.size() - 1 - i);
+    const bool timed_out = now.stamp - candidates_[i].arrival >= config_.hold_timeout;
+    if (later >= config_.confirm_count || timed_out) decide(i, &out);
+  }
+  // Forget decided fixes that can no longer be in any window.
+  const double newest = candidates_.empty() ? now.stamp : candidates_.back().report.stamp;
+  while (!candidates_.empty() && candidates_.front().decided &&
+         candidates_.front().report.stamp < newest - 2.0 * config_.window_time) {
+    candidates_.pop_front();
+  }
+  return out;
+}
+
+void UsblAiding::decide(std::size_t index, std::vector<FixReport>* out) {
+  Candidate& c = candidates_[index];
+  // The window: gated fixes closest in time to this one.
+  std::vector<std::size_t> members;
+  for (std::size_t j = 0; j < candidates_.size(); ++j) {
+    if (std::abs(candidates_[j].report.stamp - c.report.stamp) <= config_.window_time) {
+      members.push_back(j);
+    }
+  }
+  std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(candidates_[a].report.stamp - c.report.stamp) <
+           std::abs(candidates_[b].report.stamp - c.report.stamp);
+  });
+  if (members.size() > static_cast<std::size_t>(config_.window_size)) {
+    members.resize(static_cast<std::size_t>(config_.window_size));
+  }
+  Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d info_z = Eigen::Vector2d::Zero();
+  std::size_t earliest = index;
+  for (std::size_t j : members) {
+    const Eigen::Matrix2d w = candidates_[j].noise.inverse();
+    info += w;
+    info_z += w * candidates_[j].offset_measurement;
+    if (candidates_[j].report.stamp < candidates_[earliest].report.stamp) earliest = j;
+  }
+  const Eigen::Matrix2d r_bar = info.inverse();
+  const Eigen::Vector2d o_bar = r_bar * info_z;
+  // Compare with the estimate from before the window, so fixes already fused from this same run
+  // cannot vouch for each other.
+  const Candidate& anchor = candidates_[earliest];
+  const double bias_stat =
+      mahalanobis2(o_bar - anchor.prior_offset,
+                   capCovariance(anchor.prior_covariance, config_.gate_cap_sigma) + r_bar);
+  c.decided = true;
+  if (!(bias_stat <= config_.bias_chi2)) {
+    c.report.verdict = FixVerdict::kRejectedBias;
+    const auto sector = static_cast<std::size_t>(sectorOf(c.report.bearing));
+    auto& stamps = sector_bias_stamps_[sector];
+    stamps.push_back(c.report.stamp);
+    while (!stamps.empty() && stamps.front() < c.report.stamp - config_.sector_memory) {
+      stamps.pop_front();
+    }
+    if (static_cast<int>(stamps.size()) >= config_.sector_distrust_count) {
+      sector_distrust_until_[sector] = c.report.stamp + config_.sector_memory;
+    }
+    out->push_back(c.report);
+    recent_rejections_.push_back(c);
+    tryReacquire(out);
+    return;
+  }
+  c.report.verdict = FixVerdict::kAccepted;
+  recent_rejections_.clear();
+  fuse(c.offset_measurement, c.noise, c.report.stamp, c.odom_covariance);
+  out->push_back(c.report);
+}
+
+void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
+  const auto n = static_cast<std::size_t>(config_.reacquire_count);
+  while (recent_rejections_.size() > n) recent_rejections_.pop_front();
+  if (recent_rejections_.size() < n) return;
+  const Candidate& newest = recent_rejections_.back();
+  const Eigen::Matrix2d p = propagatedCovariance(newest.odom_covariance);
+  Eigen::Vector2d ev;
+  Eigen::Matrix2d vec;
+  symmetricEigen2(p, &ev, &vec);
+  // Only when the cap is what keeps the fixes out: otherwise the gate spoke with full knowledge.
+  if (ev(1) <= config_.gate_cap_sigma * config_.gate_cap_sigma) return;
+  Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d info_z = Eigen::Vector2d::Zero();
+  for (const auto& c : recent_rejections_) {
+    if (c.report.stamp < newest.report.stamp - config_.window_time * 4.0) return;
+    const Eigen::Matrix2d w = c.noise.inverse();
+    info += w;
+    info_z += w * c.offset_measurement;
+  }
+  const Eigen::Matrix2d r_bar = info.inverse();
+  const Eigen::Vector2d o_bar = r_bar * info_z;
+  double scatter = 0.0;
+  for (const auto& c : recent_rejections_) {
+    scatter += mahalanobis2(c.offset_measurement - o_bar, c.noise);
+  }
+  if (scatter > chi2Quantile999(2 * (static_cast<int>(n) - 1))) return;
+  if (!(mahalanobis2(o_bar - offset_, p + r_bar) <= config_.gate_chi2)) return;
+  for (auto& c : recent_rejections_) {
+    fuse(c.offset_measurement, c.noise, c.report.stamp, c.odom_covariance);
+    c.report.verdict = FixVerdict::kAccepted;
+    c.report.reacquired = true;
+    out->push_back(c.report);
+  }
+  recent_rejections_.clear();
+}
+
+UsblAiding::Persisted UsblAiding::persisted() const {
+  return Persisted{offset_, covariance_, ref_stamp_, ref_odom_covariance_, last_accepted_stamp_};
+}
+
+void UsblAiding::restorePersisted(const Persisted& persisted) {
+  offset_ = persisted.offset;
+  covariance_ = persisted.covariance;
+  ref_stamp_ = persisted.ref_stamp;
+  ref_odom_covariance_ = persisted.ref_odom_covariance;
+  last_accepted_stamp_ = persisted.last_accepted_stamp;
+  candidates_.clear();
+  recent_rejections_.clear();
+}
+
+}  // namespace endurance_nav

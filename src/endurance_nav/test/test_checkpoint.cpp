@@ -1,0 +1,164 @@
+#include "endurance_nav/nav_filter.h"
+#include "endurance_nav/synthetic_mission.h"
+#include "mission_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace endurance_nav {
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return "/tmp/endurance_nav_test_" + std::to_string(static_cast<long>(::getpid())) + "_" + name;
+}
+
+Checkpoint sampleCheckpoint() {
+  Checkpoint c;
+  c.stamp = 1234.5678901234;
+  for (int i = 0; i < 9; ++i) c.state(i) = 0.1 * i - 0.37 / (i + 1.0);
+  OdomFilter::Covariance a = OdomFilter::Covariance::Random();
+  c.covariance = a * a.transpose() + OdomFilter::Covariance::Identity();
+  c.distance = 876.54321;
+  c.usbl.offset = Eigen::Vector2d(1.25, -0.75);
+  c.usbl.covariance << 0.5, 0.1, 0.1, 0.4;
+  c.usbl.ref_stamp = 1200.0;
+  c.usbl.ref_odom_covariance << 2.0, 0.3, 0.3, 1.5;
+  c.usbl.last_accepted_stamp = 1199.0;
+  c.fixes_accepted = 321;
+  c.fixes_rejected = 12;
+  return c;
+}
+
+TEST(Checkpoint, RoundTripIsExact) {
+  const std::string path = tempPath("roundtrip.ckpt");
+  const Checkpoint c = sampleCheckpoint();
+  std::string error;
+  ASSERT_TRUE(writeCheckpoint(path, c, &error)) << error;
+  // Atomic write: no temporary left behind.
+  std::ifstream tmp(path + ".tmp." + std::to_string(static_cast<long>(::getpid())));
+  EXPECT_FALSE(tmp.good());
+  Checkpoint r;
+  ASSERT_TRUE(readCheckpoint(path, &r, &error)) << error;
+  EXPECT_EQ(r.stamp, c.stamp);
+  EXPECT_EQ(r.state, c.state);
+  EXPECT_EQ(r.covariance, c.covariance);
+  EXPECT_EQ(r.distance, c.distance);
+  EXPECT_EQ(r.usbl.offset, c.usbl.offset);
+  EXPECT_EQ(r.usbl.covariance, c.usbl.covariance);
+  EXPECT_EQ(r.usbl.ref_stamp, c.usbl.ref_stamp);
+  EXPECT_EQ(r.usbl.ref_odom_covariance, c.usbl.ref_odom_covariance);
+  EXPECT_EQ(r.usbl.last_accepted_stamp, c.usbl.last_accepted_stamp);
+  EXPECT_EQ(r.fixes_accepted, c.fixes_accepted);
+  EXPECT_EQ(r.fixes_rejected, c.fixes_rejected);
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, CorruptFilesAreRejectedWithTheField) {
+  const std::string path = tempPath("corrupt.ckpt");
+  std::string error;
+  ASSERT_TRUE(writeCheckpoint(path, sampleCheckpoint(), &error));
+  std::string text;
+  {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  auto rewrite = [&](const std::string& content) {
+    std::ofstream out(path, std::ios::trunc);
+    out << content;
+  };
+  Checkpoint r;
+  rewrite(text.substr(0, text.size() / 2));  // truncated
+  EXPECT_FALSE(readCheckpoint(path, &r, &error));
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  std::string bad = text;
+  bad.replace(bad.find("distance "), 9, "distance x");
+  rewrite(bad);
+  EXPECT_FALSE(readCheckpoint(path, &r, &error));
+  EXPECT_NE(error.find("distance"), std::string::npos) << error;
+  bad = text;
+  bad.erase(bad.find("usbl_offset"),
+            bad.find('\n', bad.find("usbl_offset")) - bad.find("usbl_offset") + 1);
+  rewrite(bad);
+  EXPECT_FALSE(readCheckpoint(path, &r, &error));
+  EXPECT_NE(error.find("usbl_offset"), std::string::npos) << error;
+  rewrite("something else\n");
+  EXPECT_FALSE(readCheckpoint(path, &r, &error));
+  std::remove(path.c_str());
+  EXPECT_FALSE(readCheckpoint(path, &r, &error));
+  EXPECT_FALSE(writeCheckpoint("/nonexistent_dir_for_test/x.ckpt", sampleCheckpoint(), &error));
+  EXPECT_FALSE(error.empty());
+}
+
+TEST(Checkpoint, RestartMidMissionResumesWithInflatedCovariance) {
+  SyntheticConfig sc;
+  sc.waypoints = {{0.0, 0.0}, {200.0, 0.0}, {200.0, 40.0}, {0.0, 40.0}, {0.0, 0.0}};
+  sc.seed = 21;
+  SyntheticMission mission(sc);
+  const NavFilterConfig fc = test::filterConfigFor(sc);
+  NavFilter reference(fc);
+  NavFilter restarted(fc);
+  const double kill_at = 400.0, restart_at = 403.0;  // [s] 3 s without navigation
+  const std::string path = tempPath("restart.ckpt");
+  bool restarted_once = false;
+  double jump = -1.0;
+  double sigma_before = 0.0;
+  SyntheticEvent e;
+  while (mission.next(&e)) {
+    const bool down = e.delivery >= kill_at && e.delivery < restart_at;
+    if (e.type == SyntheticEvent::Type::kImu && e.imu.stamp >= restart_at && !restarted_once) {
+      Checkpoint c;
+      std::string error;
+      ASSERT_TRUE(readCheckpoint(path, &c, &error)) << error;
+      NavFilter fresh(fc);
+      fresh.restore(c, e.imu.stamp);
+      restarted = fresh;
+      restarted_once = true;
+      jump = (restarted.state().position - reference.state().position).head<2>().norm();
+      EXPECT_GT(restarted.state().status.drift_sigma, sigma_before);
+    }
+    for (NavFilter* f : {&reference, &restarted}) {
+      if (f == &restarted && down) continue;
+      switch (e.type) {
+        case SyntheticEvent::Type::kImu:
+          f->addImu(e.imu);
+          break;
+        case SyntheticEvent::Type::kDvl:
+          f->addDvl(e.dvl);
+          break;
+        case SyntheticEvent::Type::kPressure:
+          f->addPressure(e.pressure);
+          break;
+        case SyntheticEvent::Type::kUsbl:
+          f->addUsbl(e.usbl);
+          break;
+      }
+    }
+    // Periodic checkpoint (1 Hz) until the kill.
+    if (e.type == SyntheticEvent::Type::kImu && e.imu.stamp < kill_at &&
+        std::fmod(e.imu.stamp, 1.0) < 0.02) {
+      std::string error;
+      ASSERT_TRUE(writeCheckpoint(path, restarted.checkpoint(), &error)) << error;
+      sigma_before = restarted.state().status.drift_sigma;
+    }
+  }
+  ASSERT_TRUE(restarted_once);
+  EXPECT_GE(jump, 0.0);
+  EXPECT_LT(jump, 0.5);  // acceptance: position jump at restart <= 0.5 m
+  const double final_gap =
+      (restarted.state().position - reference.state().position).head<2>().norm();
+  EXPECT_LT(final_gap, 1.0);
+  EXPECT_LT((restarted.state().position - mission.truth().position).head<2>().norm(), 2.0);
+  EXPECT_GT(restarted.state().status.fixes_accepted, 50u);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace endurance_nav

@@ -1,0 +1,226 @@
+#include "endurance_nav/usbl_aiding.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace endurance_nav {
+namespace {
+
+/// The fix a perfect transceiver would report for a vehicle at `p` with attitude `q`.
+UsblFix perfectFix(const UsblConfig& c, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+                   double stamp) {
+  const Eigen::Vector3d d = c.transponder_position - (p + q * c.lever_arm);
+  UsblFix fix;
+  fix.stamp = stamp;
+  fix.relative_position = c.mounting.conjugate() * (q.conjugate() * d);
+  fix.range = d.norm();
+  return fix;
+}
+
+OdomSnapshot snapshot(double t, const Eigen::Vector3d& odom, double cov) {
+  OdomSnapshot s;
+  s.stamp = t;
+  s.position = odom;
+  s.covariance_xy = Eigen::Matrix2d::Identity() * cov;
+  return s;
+}
+
+TEST(UsblGeometry, RecoversVehiclePositionWithMountingAndIgnoresVertical) {
+  UsblConfig c;
+  c.transponder_position = Eigen::Vector3d(3.0, -2.0, -8.0);
+  c.lever_arm = Eigen::Vector3d(0.8, 0.1, 0.3);
+  c.mounting =
+      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));  // upside down
+  const Eigen::Vector3d p(120.0, 45.0, -5.0);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()));
+  UsblFix fix = perfectFix(c, p, q, 0.0);
+  FixGeometry g = computeFixGeometry(c, fix, q, p.z());
+  ASSERT_TRUE(g.valid);
+  EXPECT_NEAR((g.vehicle_xy - p.head<2>()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(g.sigma, 0.9 + 0.019 * fix.range, 1e-12);
+  // Corrupt the vertical component in the world frame: the bearing and range still give xy.
+  Eigen::Vector3d d_world = q * (c.mounting * fix.relative_position);
+  d_world.z() += 6.0;
+  fix.relative_position = c.mounting.conjugate() * (q.conjugate() * d_world);
+  g = computeFixGeometry(c, fix, q, p.z());
+  ASSERT_TRUE(g.valid);
+  EXPECT_NEAR((g.vehicle_xy - p.head<2>()).norm(), 0.0, 1e-9);
+  // A range shorter than the depth difference is impossible.
+  fix.range = 0.5;
+  EXPECT_FALSE(computeFixGeometry(c, fix, q, -60.0).valid);
+}
+
+TEST(UsblCovariance, CapAndClamp) {
+  Eigen::Matrix2d p;
+  p << 100.0, 30.0, 30.0, 50.0;
+  const Eigen::Matrix2d capped = capCovariance(p, 3.0);
+  const double mean = 0.5 * capped.trace();
+  const double radius = std::hypot(0.5 * (capped(0, 0) - capped(1, 1)), capped(0, 1));
+  EXPECT_NEAR(mean + radius, 9.0, 1e-9);  // largest eigenvalue capped at 3^2
+  EXPECT_NEAR(capped(0, 1), capped(1, 0), 1e-12);
+  Eigen::Matrix2d small = Eigen::Matrix2d::Identity() * 2.0;
+  EXPECT_LT((capCovariance(small, 3.0) - small).norm(), 1e-12);
+  Eigen::Matrix2d neg;
+  neg << 1.0, 0.0, 0.0, -2.0;
+  const Eigen::Matrix2d c = clampPsd(neg);
+  EXPECT_NEAR(c(0, 0), 1.0, 1e-12);
+  EXPECT_NEAR(c(1, 1), 0.0, 1e-12);
+}
+
+class UsblAidingTest : public ::testing::Test {
+ protected:
+  UsblAidingTest() { config_.transponder_position = Eigen::Vector3d(0.0, 0.0, -8.0); }
+
+  /// Runs fixes along a straight track; odom = truth - true_offset. Returns all reports.
+  std::vector<FixReport> run(UsblAiding* aiding, const Eigen::Vector2d& true_offset, int count,
+                             double period, const Eigen::Vector2d& fix_bias, double start_x,
+                             double cov_rate = 0.0, std::uint64_t seed = 1) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<FixReport> out;
+    for (int k = 0; k < count; ++k) {
+      const double t = 10.0 + period * k;
+      const Eigen::Vector3d truth(start_x + 0.5 * t, 20.0, -5.0);
+      const double sigma = 0.9 + 0.019 * (truth - config_.transponder_position).norm();
+      Eigen::Vector3d fake = truth;
+      fake.head<2>() += fix_bias + sigma * Eigen::Vector2d(n(rng), n(rng));
+      const UsblFix fix = perfectFix(config_, fake, Eigen::Quaterniond::Identity(), t);
+      Eigen::Vector3d odom = truth;
+      odom.head<2>() -= true_offset;
+      const OdomSnapshot s = snapshot(t, odom, cov_rate * t);
+      const auto reports = aiding->addFix(fix, s, s);
+      out.insert(out.end(), reports.begin(), reports.end());
+    }
+    const auto rest = aiding->flush(snapshot(1e6, Eigen::Vector3d::Zero(), cov_rate * 1e6));
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  }
+
+  static int countVerdict(const std::vector<FixReport>& reports, FixVerdict v) {
+    return static_cast<int>(std::count_if(reports.begin(), reports.end(),
+                                          [v](const FixReport& r) { return r.verdict == v; }));
+  }
+
+  UsblConfig config_;
+};
+
+TEST_F(UsblAidingTest, CleanFixesConvergeOnTheOffset) {
+  UsblAiding aiding(config_);
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 4.0,
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  const Eigen::Vector2d true_offset(1.5, -1.0);
+  const auto reports = run(&aiding, true_offset, 100, 3.0, Eigen::Vector2d::Zero(), 30.0);
+  EXPECT_GE(countVerdict(reports, FixVerdict::kAccepted), 95);
+  EXPECT_LT((aiding.offset() - true_offset).norm(), 0.5);
+  EXPECT_LT(aiding.covariance(snapshot(1e6, Eigen::Vector3d::Zero(), 0.0)).trace(), 0.5);
+}
+
+TEST_F(UsblAidingTest, MultipathRunThatPassesTheGateIsRejectedAsBias) {
+  UsblAiding aiding(config_);
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 1.0,
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  // 7 m systematic offset at ~160-210 m range (sigma ~4-5 m): each fix alone mostly passes.
+  const Eigen::Vector2d bias(6.0, 3.6);
+  const auto reports = run(&aiding, Eigen::Vector2d::Zero(), 40, 3.0, bias, 150.0);
+  int passed_gate = 0;
+  for (const auto& r : reports) passed_gate += r.gate_statistic <= config_.gate_chi2 ? 1 : 0;
+  EXPECT_GT(passed_gate, 20);  // the single-fix gate alone would have let most through
+  const int rejected = countVerdict(reports, FixVerdict::kRejectedBias) +
+                       countVerdict(reports, FixVerdict::kRejectedGate);
+  EXPECT_GE(rejected, 32) << countVerdict(reports, FixVerdict::kAccepted) << " accepted";
+  EXPECT_LT(aiding.offset().norm(), 1.5);
+}
+
+TEST_F(UsblAidingTest, CappedGateRejectsOffsetDespiteLargeDrift) {
+  UsblAiding aiding(config_);
+  // After a long DR stretch the offset covariance is (30 m)^2; the capped gate still rejects a
+  // 40 m multipath offset at short range.
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 900.0,
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  const auto reports =
+      run(&aiding, Eigen::Vector2d::Zero(), 5, 3.0, Eigen::Vector2d(40.0, 0.0), -20.0);
+  EXPECT_EQ(countVerdict(reports, FixVerdict::kRejectedGate), 5);
+  EXPECT_LT(aiding.offset().norm(), 1e-9);
+}
+
+TEST_F(UsblAidingTest, ReacquiresAfterGenuineLargeDrift) {
+  config_.reacquire_count = 6;
+  UsblAiding aiding(config_);
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 400.0,
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  // The DR estimate really is 15 m off; fixes at short range all agree on it.
+  const Eigen::Vector2d true_offset(15.0, 0.0);
+  const auto reports = run(&aiding, true_offset, 20, 3.0, Eigen::Vector2d::Zero(), -20.0);
+  EXPECT_GT(countVerdict(reports, FixVerdict::kAccepted), 10);
+  EXPECT_LT((aiding.offset() - true_offset).norm(), 1.5);
+}
+
+TEST_F(UsblAidingTest, OutOfOrderFixesMatchInOrder) {
+  UsblAiding in_order(config_), shuffled(config_);
+  const OdomSnapshot start = snapshot(0.0, Eigen::Vector3d::Zero(), 0.0);
+  in_order.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 4.0, start);
+  shuffled.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity() * 4.0, start);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0.0, 1.0);
+  struct Item {
+    UsblFix fix;
+    OdomSnapshot at;
+  };
+  std::vector<Item> items;
+  const Eigen::Vector2d true_offset(2.0, 1.0);
+  for (int k = 0; k < 30; ++k) {
+    const double t = 5.0 + 3.0 * k;
+    const Eigen::Vector3d truth(10.0 + 0.5 * t, -15.0, -5.0);
+    Eigen::Vector3d fake = truth;
+    fake.head<2>() += 1.2 * Eigen::Vector2d(n(rng), n(rng));
+    Eigen::Vector3d odom = truth;
+    odom.head<2>() -= true_offset;
+    items.push_back({perfectFix(config_, fake, Eigen::Quaterniond::Identity(), t),
+                     snapshot(t, odom, 0.001 * t)});
+  }
+  for (const auto& it : items) in_order.addFix(it.fix, it.at, it.at);
+  // Deliver pairs swapped: each fix's time of validity is older than the newest one seen.
+  for (std::size_t k = 0; k + 1 < items.size(); k += 2) {
+    shuffled.addFix(items[k + 1].fix, items[k + 1].at, items[k + 1].at);
+    shuffled.addFix(items[k].fix, items[k].at, items[k + 1].at);
+  }
+  const OdomSnapshot end = snapshot(1e4, Eigen::Vector3d::Zero(), 0.001 * 1e4);
+  in_order.flush(end);
+  shuffled.flush(end);
+  EXPECT_LT((in_order.offset() - shuffled.offset()).norm(), 0.05);
+  EXPECT_LT((shuffled.offset() - true_offset).norm(), 0.8);
+}
+
+TEST_F(UsblAidingTest, ZoneAndAgeRejections) {
+  config_.no_trust_zones.push_back(
+      NoTrustPolygon{{{-100.0, -100.0}, {100.0, -100.0}, {100.0, 100.0}, {-100.0, 100.0}}});
+  config_.max_fix_age = 20.0;
+  UsblAiding aiding(config_);
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(),
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  const OdomSnapshot s = snapshot(10.0, Eigen::Vector3d(50.0, 0.0, -5.0), 0.0);
+  const UsblFix fix = perfectFix(config_, s.position, Eigen::Quaterniond::Identity(), 10.0);
+  auto r = aiding.addFix(fix, s, s);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].verdict, FixVerdict::kRejectedZone);
+  const OdomSnapshot later = snapshot(40.0, Eigen::Vector3d(50.0, 0.0, -5.0), 0.0);
+  r = aiding.addFix(fix, s, later);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].verdict, FixVerdict::kRejectedOld);
+}
+
+TEST(UsblConfig, RejectsBadValues) {
+  UsblConfig c;
+  c.sigma_constant = -1.0;
+  EXPECT_THROW(UsblAiding{c}, std::invalid_argument);
+  c = UsblConfig();
+  c.no_trust_zones.push_back(NoTrustPolygon{{{0.0, 0.0}, {1.0, 0.0}}});
+  EXPECT_THROW(UsblAiding{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace endurance_nav
