@@ -27,6 +27,12 @@ add_library(${PROJECT_NAME}_core
   src/protocol/pd0.cpp
   src/protocol/psimssb.cpp
   src/protocol/sonde.cpp
+  src/transport/file_transport.cpp
+  src/transport/serial_transport.cpp
+  src/transport/tcp_transport.cpp
+  src/transport/transport.cpp
+  src/transport/udp_transport.cpp
+  src/transport/uri.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${Boost_LIBRARIES})
 
@@ -63,4 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_protocols PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   target_link_libraries(test_protocols ${PROJECT_NAME}_core yaml-cpp)
+
+  catkin_add_gtest(test_transport test/test_main.cpp test/test_transport.cpp)
+  target_link_libraries(test_transport ${PROJECT_NAME}_core util pthread)
 endif()
