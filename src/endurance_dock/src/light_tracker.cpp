@@ -129,6 +129,7 @@ int LightTracker::score(int ti) const {
   const uint8_t* se = &hist_seen_[static_cast<std::size_t>(ti) * cap];
   int transitions = 0;
   int prev_state = -1;  // state of the last run long enough to count
+  bool after_birth = false;
   int k = 0;
   while (k < t.count) {
     // One run: consecutive entries of the same seen/unseen state.
@@ -142,7 +143,11 @@ int LightTracker::score(int ti) const {
       ++k;
     }
     const double duration = st[last] - st[first] + frame_period_;
-    if (!virtual_birth && duration < params_.min_run - kStampEpsilon) {
+    // The first seen run of a new track counts whatever its length: a light that comes into
+    // view near the end of its lit phase would otherwise lose a whole blink period.
+    const bool first_seen = after_birth;
+    after_birth = virtual_birth;
+    if (!virtual_birth && !first_seen && duration < params_.min_run - kStampEpsilon) {
       continue;  // flicker: merged into its neighbours
     }
     const int state = seen ? 1 : 0;

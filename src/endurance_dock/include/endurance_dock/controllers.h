@@ -12,8 +12,8 @@ namespace endurance_dock {
 Eigen::Vector2d angleErrorInBase(double theta_x, double theta_y, double mount_yaw);
 
 struct LateralParams {
-  double kp = 0.6;          // [m/s per rad]
-  double kd = 0.15;         // [m/s per rad/s]
+  double kp = 3.0;          // [m/s per rad]
+  double kd = 0.3;          // [m/s per rad/s]
   double max_speed = 0.25;  // [m/s] per axis
   double mount_yaw = 0.0;   // [rad] yaw of the image top (-v) from base_link +x, CCW
   double max_dt = 1.0;      // [s] a longer gap restarts the derivative
@@ -45,7 +45,7 @@ struct VerticalParams {
   double integral_limit = 2.0;  // [m s] anti-windup bound of the integral term
   /// Vertical control is commanded only while the light is within this angle of the optical
   /// axis (the seed's "PID vertical only when centred"). [rad]
-  double centre_gate = 0.035;
+  double centre_gate = 0.012;
   double max_dt = 1.0;  // [s]
 
   std::string validate() const;
