@@ -30,7 +30,7 @@ struct SensorErrorModel {
   double dvl_scale_sigma = 0.003;                              // [-]
   double dvl_noise = 0.01;                                     // [m/s] per axis, white
   double heading_bias_sigma = 0.2 * 3.14159265358979 / 180.0;  // [rad]
-  double heading_walk = 5e-4 * 3.14159265358979 / 180.0;       // [rad/sqrt(s)]
+  double heading_walk = 2e-3 * 3.14159265358979 / 180.0;       // [rad/sqrt(s)]
   double heading_noise = 0.05 * 3.14159265358979 / 180.0;      // [rad] white
   double tilt_noise = 0.02 * 3.14159265358979 / 180.0;         // [rad] white
   double accel_bias_sigma = 0.005;                             // [m/s^2]
