@@ -3,15 +3,38 @@ project(endurance_sonde)
 
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  actionlib
+  endurance_msgs
+  geometry_msgs
+  nav_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+  std_msgs
+  tf2_ros
+  visualization_msgs
+)
 find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
+  CATKIN_DEPENDS
+    actionlib
+    endurance_msgs
+    geometry_msgs
+    nav_msgs
+    nodelet
+    roscpp
+    sensor_msgs
+    std_msgs
+    tf2_ros
+    visualization_msgs
 )
 
-include_directories(include)
+include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: spool kinematics, S-curves, height estimator, binning, profiler state machine.
 add_library(${PROJECT_NAME}_core
@@ -31,6 +54,20 @@ add_library(${PROJECT_NAME}_cast_sim
 )
 target_link_libraries(${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core)
 
+# Thin ROS wrapper (action server, manual service, tf, markers) as a nodelet and as a node.
+add_library(${PROJECT_NAME}_ros src/profiler_ros.cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(${PROJECT_NAME}_nodelet src/profiler_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+
+add_executable(profiler_node src/profiler_node.cpp)
+target_link_libraries(profiler_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+
+catkin_install_python(PROGRAMS scripts/export_profiles
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(benchmark_FOUND)
   add_executable(bench_sonde bench/bench_sonde.cpp)
   target_link_libraries(bench_sonde ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
@@ -38,12 +75,15 @@ if(benchmark_FOUND)
   install(TARGETS bench_sonde RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+install(TARGETS profiler_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sonde_core
@@ -55,6 +95,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_spool_kinematics.cpp
   )
   target_link_libraries(test_sonde_core ${PROJECT_NAME}_core)
+  find_package(rostest REQUIRED)
+  add_rostest(test/export_profiles.test)
   catkin_add_gtest(test_cast_sim test/test_cast_sim.cpp test/test_main.cpp)
   target_link_libraries(test_cast_sim ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core)
 endif()

@@ -1,0 +1,578 @@
+#include "endurance_sonde/profiler_ros.h"
+
+#include <endurance_msgs/BinnedProfile.h>
+#include <endurance_msgs/SpoolerCommand.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Header.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+namespace endurance_sonde {
+namespace {
+uint8_t outcomeToMsg(Outcome outcome) {
+  using R = endurance_msgs::ProfileResult;
+  switch (outcome) {
+    case Outcome::SUCCEEDED:
+      return R::OUTCOME_SUCCEEDED;
+    case Outcome::PREEMPTED:
+      return R::OUTCOME_PREEMPTED;
+    case Outcome::ABORTED_STALL:
+      return R::OUTCOME_ABORTED_STALL;
+    case Outcome::ABORTED_CONFIDENCE:
+      return R::OUTCOME_ABORTED_CONFIDENCE;
+    case Outcome::ABORTED_PAYOUT_LIMIT:
+      return R::OUTCOME_ABORTED_PAYOUT_LIMIT;
+    case Outcome::REJECTED:
+      return R::OUTCOME_REJECTED;
+    case Outcome::ABORTED_FAULT:
+    case Outcome::NONE:
+      break;
+  }
+  return R::OUTCOME_ABORTED_FAULT;
+}
+
+// Keeps the winch safe on every way out of the execute callback (return, exception).
+class SafeStopGuard {
+ public:
+  explicit SafeStopGuard(std::function<void()> stop) : stop_(std::move(stop)) {}
+  ~SafeStopGuard() { stop_(); }
+  SafeStopGuard(const SafeStopGuard&) = delete;
+  SafeStopGuard& operator=(const SafeStopGuard&) = delete;
+
+ private:
+  std::function<void()> stop_;
+};
+}  // namespace
+
+ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : name_(name) {
+  ProfilerConfig config;
+  std::string error;
+  if (!loadParameters(pnh, &config, &error)) {
+    ROS_FATAL_STREAM(name_ << ": " << error << "; the profiler is not started");
+    return;
+  }
+  try {
+    profiler_ = std::make_unique<Profiler>(config);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM(name_ << ": " << e.what() << "; the profiler is not started");
+    return;
+  }
+  command_pub_ = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 10);
+  led_pub_ = nh.advertise<std_msgs::Bool>("sonde/led", 1, true);
+  trigger_pub_ = nh.advertise<std_msgs::Header>("sonde/image_trigger", 10);
+  profile_pub_ = nh.advertise<endurance_msgs::BinnedProfile>("profile/binned", 1, true);
+  marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("profile/markers", 1);
+  spooler_sub_ = nh.subscribe("spooler/state", 10, &ProfilerRos::spoolerCb, this);
+  altimeter_sub_ = nh.subscribe("sonde/altimeter", 10, &ProfilerRos::altimeterCb, this);
+  sample_sub_ = nh.subscribe("sonde/sample", 100, &ProfilerRos::sampleCb, this);
+  odom_sub_ = nh.subscribe("nav/odom", 10, &ProfilerRos::odomCb, this);
+  dvl_sub_ = nh.subscribe("dvl/data", 10, &ProfilerRos::dvlCb, this);
+  manual_srv_ = nh.advertiseService("profile/manual", &ProfilerRos::manualCb, this);
+  timer_ = nh.createTimer(ros::Duration(1.0 / control_rate_), &ProfilerRos::timerCb, this);
+  {
+    std_msgs::Bool led;
+    led.data = false;
+    led_pub_.publish(led);
+  }
+  server_ = std::make_unique<actionlib::SimpleActionServer<endurance_msgs::ProfileAction>>(
+      nh, "profile", [this](const endurance_msgs::ProfileGoalConstPtr& goal) { executeCb(goal); },
+      false);
+  ok_ = true;
+  server_->start();  // last: every callback's state exists before the first goal
+}
+
+ProfilerRos::~ProfilerRos() {
+  stopping_ = true;
+  timer_.stop();
+  if (server_)
+    server_->shutdown();  // joins the execute thread, which sees stopping_ and stops the winch
+  if (ok_) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishSafeStop(ros::Time::now());
+  }
+}
+
+bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::string* error) {
+  auto d = [&](const char* name, double* value) { pnh.param(name, *value, *value); };
+  pnh.param("spooler_frame", spooler_frame_, spooler_frame_);
+  pnh.param("sonde_frame", sonde_frame_, sonde_frame_);
+  pnh.param("map_frame", map_frame_, map_frame_);
+  d("control_rate", &control_rate_);
+  d("spooler_timeout", &spooler_timeout_);
+  d("odom_timeout", &odom_timeout_);
+  d("ice_pick_max_vertical_speed", &ice_pick_max_vertical_speed_);
+  d("ice_pick_max_horizontal_speed", &ice_pick_max_horizontal_speed_);
+  d("dvl_depth_offset", &dvl_depth_offset_);
+  d("dvl_timeout", &dvl_timeout_);
+  d("prior_sigma", &prior_sigma_);
+  d("known_bottom_depth", &known_bottom_depth_);
+  d("known_bottom_sigma", &known_bottom_sigma_);
+  d("manual_timeout", &manual_timeout_);
+  // Spool, limits, profiler and estimator parameters carry the names of the config fields, so
+  // the validation messages name the parameter to fix.
+  d("drum_radius", &c->spool.drum_radius);
+  d("cable_diameter", &c->spool.cable_diameter);
+  c->spool.layer_pitch = c->spool.cable_diameter;
+  d("layer_pitch", &c->spool.layer_pitch);
+  d("drum_width", &c->spool.drum_width);
+  d("cable_length", &c->spool.cable_length);
+  d("counts_per_rev", &c->spool.counts_per_rev);
+  d("gear_ratio", &c->spool.gear_ratio);
+  d("max_velocity", &c->limits.max_velocity);
+  d("max_acceleration", &c->limits.max_acceleration);
+  d("max_jerk", &c->limits.max_jerk);
+  d("max_motor_count_rate", &c->max_motor_count_rate);
+  d("spooler_depth_offset", &c->spooler_depth_offset);
+  d("default_target_height", &c->default_target_height);
+  d("default_descent_speed", &c->default_descent_speed);
+  d("default_ascent_speed", &c->default_ascent_speed);
+  d("default_bin_size", &c->default_bin_size);
+  d("cable_reserve", &c->cable_reserve);
+  d("min_clearance", &c->min_clearance);
+  d("clearance_sigmas", &c->clearance_sigmas);
+  d("dead_reckoning_speed", &c->dead_reckoning_speed);
+  d("lost_timeout", &c->lost_timeout);
+  d("ice_pick_stable_time", &c->ice_pick_stable_time);
+  d("ice_pick_timeout", &c->ice_pick_timeout);
+  d("arrive_tolerance", &c->arrive_tolerance);
+  d("settle_time", &c->settle_time);
+  d("imaging_rise", &c->imaging_rise);
+  d("imaging_speed", &c->imaging_speed);
+  d("image_spacing", &c->image_spacing);
+  d("stow_slow_zone", &c->stow_slow_zone);
+  d("stow_speed", &c->stow_speed);
+  d("max_following_error", &c->max_following_error);
+  d("stall_time", &c->stall_time);
+  d("motor_torque_constant", &c->motor_torque_constant);
+  d("current_sign", &c->current_sign);
+  d("sonde_wet_weight", &c->sonde_wet_weight);
+  d("slack_fraction", &c->slack_fraction);
+  d("overload_factor", &c->overload_factor);
+  d("max_cast_time", &c->max_cast_time);
+  d("altimeter_offset", &c->estimator.altimeter_offset);
+  d("altimeter_min_range", &c->estimator.altimeter_min_range);
+  d("altimeter_max_range", &c->estimator.altimeter_max_range);
+  d("pressure_sigma", &c->estimator.pressure_sigma);
+  d("altimeter_sigma", &c->estimator.altimeter_sigma);
+  d("lock_timeout", &c->estimator.lock_timeout);
+  d("max_height_sigma", &c->estimator.max_height_sigma);
+  c->ice_pick_max_depth_rate = ice_pick_max_vertical_speed_;
+  c->vehicle_timeout = odom_timeout_;
+  c->spooler_timeout = spooler_timeout_;
+
+  struct Check {
+    const char* name;
+    double value;
+    double lo;
+    double hi;
+  };
+  const Check checks[] = {
+      {"control_rate", control_rate_, 1.0, 200.0},
+      {"spooler_timeout", spooler_timeout_, 0.05, 10.0},
+      {"odom_timeout", odom_timeout_, 0.05, 60.0},
+      {"ice_pick_max_vertical_speed", ice_pick_max_vertical_speed_, 1e-3, 1.0},
+      {"ice_pick_max_horizontal_speed", ice_pick_max_horizontal_speed_, 1e-3, 1.0},
+      {"dvl_depth_offset", dvl_depth_offset_, -5.0, 5.0},
+      {"dvl_timeout", dvl_timeout_, 0.1, 600.0},
+      {"prior_sigma", prior_sigma_, 0.01, 10.0},
+      {"known_bottom_depth", known_bottom_depth_, -1.0, 2000.0},
+      {"known_bottom_sigma", known_bottom_sigma_, 0.01, 10.0},
+      {"manual_timeout", manual_timeout_, 1.0, 3600.0},
+  };
+  for (const Check& k : checks) {
+    if (!(std::isfinite(k.value) && k.value >= k.lo && k.value <= k.hi)) {
+      std::ostringstream os;
+      os << "parameter '~" << k.name << "' = " << k.value << " outside [" << k.lo << ", " << k.hi
+         << "]";
+      *error = os.str();
+      return false;
+    }
+  }
+  for (const std::string* frame : {&spooler_frame_, &sonde_frame_, &map_frame_}) {
+    if (frame->empty() || frame->front() == '/') {
+      *error =
+          "frame parameters (spooler_frame, sonde_frame, map_frame) must be non-empty and "
+          "without a leading '/', got '" +
+          *frame + "'";
+      return false;
+    }
+  }
+  *error = validateProfilerConfig(*c);
+  if (!error->empty()) {
+    *error = "invalid parameter: " + *error;
+    return false;
+  }
+  return true;
+}
+
+void ProfilerRos::spoolerCb(const endurance_msgs::SpoolerState::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  spooler_received_ = ros::Time::now();
+  spooler_.valid = std::isfinite(msg->payout);
+  spooler_.fault =
+      msg->mode == endurance_msgs::SpoolerState::MODE_FAULT || msg->fault_register != 0;
+  spooler_.payout = msg->payout;
+  spooler_.payout_rate = msg->payout_rate;
+  spooler_.motor_current = std::isfinite(msg->motor_current) ? msg->motor_current : 0.0;
+  // [counts] -> [m] at the current layer.
+  const double counts_per_m =
+      profiler_->kinematics().countRateFromPayoutRate(1.0, std::max(0.0, msg->payout));
+  spooler_.following_error =
+      std::isfinite(msg->following_error) ? msg->following_error / counts_per_m : 0.0;
+}
+
+void ProfilerRos::altimeterCb(const sensor_msgs::Range::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double r = msg->range;
+  const bool valid = std::isfinite(r) && r >= msg->min_range && r <= msg->max_range;
+  profiler_->addAltimeter(msg->header.stamp.toSec(), r, valid);
+}
+
+void ProfilerRos::sampleCb(const endurance_msgs::SondeSample::ConstPtr& msg) {
+  SondeSampleData s;
+  s.stamp = msg->header.stamp.toSec();
+  s.depth = msg->depth;
+  s.values[CONDUCTIVITY] = msg->conductivity;
+  s.values[TEMPERATURE] = msg->temperature;
+  s.values[PRESSURE] = msg->pressure;
+  s.values[PH] = msg->ph;
+  s.values[ORP] = msg->orp;
+  s.values[CHLOROPHYLL] = msg->chlorophyll;
+  s.values[TURBIDITY] = msg->turbidity;
+  s.values[CDOM] = msg->cdom;
+  s.values[AMBIENT_LIGHT] = msg->ambient_light;
+  std::lock_guard<std::mutex> lock(mutex_);
+  profiler_->addSample(s);
+}
+
+void ProfilerRos::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  odom_ = *msg;
+  have_odom_ = true;
+  odom_received_ = ros::Time::now();
+  const auto& v = msg->twist.twist.linear;  // body frame; level when ice-picked
+  VehicleInput vehicle;
+  vehicle.stamp = odom_received_.toSec();
+  vehicle.valid = std::isfinite(msg->pose.pose.position.z);
+  vehicle.depth = -msg->pose.pose.position.z;  // map is ENU with z up at the water line
+  vehicle.depth_rate = -v.z;
+  vehicle.ice_picked = std::fabs(v.z) <= ice_pick_max_vertical_speed_ &&
+                       std::hypot(v.x, v.y) <= ice_pick_max_horizontal_speed_;
+  profiler_->updateVehicle(vehicle);
+}
+
+void ProfilerRos::dvlCb(const endurance_msgs::Dvl::ConstPtr& msg) {
+  if (!std::isfinite(msg->altitude) || msg->altitude <= 0.0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  have_dvl_ = true;
+  dvl_received_ = ros::Time::now();
+  dvl_altitude_ = msg->altitude;
+}
+
+void ProfilerRos::setPriorLocked(const ros::Time& now) {
+  if (known_bottom_depth_ > 0.0) {
+    profiler_->setBottomPrior(now.toSec(), known_bottom_depth_, known_bottom_sigma_,
+                              BottomSource::KNOWN_DEPTH);
+  } else if (have_dvl_ && have_odom_ && (now - dvl_received_).toSec() <= dvl_timeout_) {
+    const double vehicle_depth = -odom_.pose.pose.position.z;
+    profiler_->setBottomPrior(now.toSec(), vehicle_depth + dvl_depth_offset_ + dvl_altitude_,
+                              prior_sigma_, BottomSource::DVL_ALTITUDE);
+  }
+}
+
+SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
+  SpoolerInput s = spooler_;
+  s.stamp = now.toSec();
+  if (spooler_received_.isZero() || (now - spooler_received_).toSec() > spooler_timeout_)
+    s.valid = false;  // stale: the profiler stops and holds
+  if (have_odom_ && (now - odom_received_).toSec() > odom_timeout_) {
+    VehicleInput stale;
+    stale.stamp = odom_received_.toSec();
+    stale.valid = false;
+    profiler_->updateVehicle(stale);
+  }
+  const SpoolCommandOut cmd = profiler_->step(s);
+  publishCommand(cmd, now);
+  publishGeometry(now);
+  return cmd;
+}
+
+void ProfilerRos::publishCommand(const SpoolCommandOut& cmd, const ros::Time& now) {
+  endurance_msgs::SpoolerCommand msg;
+  msg.header.stamp = now;
+  msg.header.frame_id = spooler_frame_;
+  if (cmd.mode == SpoolCommandOut::Mode::VELOCITY) {
+    msg.command = endurance_msgs::SpoolerCommand::VELOCITY;
+    msg.payout_rate = cmd.payout_rate;
+    msg.max_accel = profiler_->config().limits.max_acceleration;
+  } else {
+    msg.command = endurance_msgs::SpoolerCommand::STOP;
+  }
+  command_pub_.publish(msg);
+  std_msgs::Bool led;
+  led.data = cmd.led_on;
+  led_pub_.publish(led);
+  if (cmd.capture_image) {
+    std_msgs::Header trigger;
+    trigger.stamp = now;
+    trigger.frame_id = sonde_frame_;
+    trigger_pub_.publish(trigger);
+  }
+}
+
+void ProfilerRos::publishSafeStop(const ros::Time& now) { publishCommand(SpoolCommandOut(), now); }
+
+void ProfilerRos::publishGeometry(const ros::Time& now) {
+  const HeightEstimate e = profiler_->estimator().estimate(now.toSec());
+  // Sonde below the cable exit: from the estimate when there is one, else from the payout.
+  double drop = std::max(0.0, spooler_.payout);
+  if (e.state != EstimatorState::UNINITIALIZED && have_odom_) {
+    const double spooler_depth =
+        -odom_.pose.pose.position.z + profiler_->config().spooler_depth_offset;
+    drop = std::max(0.0, e.sonde_depth - spooler_depth);
+  }
+  geometry_msgs::TransformStamped tf;
+  tf.header.stamp = now;
+  tf.header.frame_id = spooler_frame_;
+  tf.child_frame_id = sonde_frame_;
+  tf.transform.translation.z = -drop;
+  tf.transform.rotation.w = 1.0;
+  tf_.sendTransform(tf);
+
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker cable;
+  cable.header = tf.header;
+  cable.ns = "sonde_cable";
+  cable.id = 0;
+  cable.type = visualization_msgs::Marker::LINE_STRIP;
+  cable.action = visualization_msgs::Marker::ADD;
+  cable.pose.orientation.w = 1.0;
+  cable.scale.x = 0.02;  // [m] drawn wider than the real 4 mm to be visible
+  cable.color.r = 1.0;
+  cable.color.g = 0.8;
+  cable.color.b = 0.1;
+  cable.color.a = 1.0;
+  geometry_msgs::Point top;
+  geometry_msgs::Point bottom;
+  bottom.z = -drop;
+  cable.points = {top, bottom};
+  markers.markers.push_back(cable);
+  visualization_msgs::Marker sonde;
+  sonde.header = tf.header;
+  sonde.header.frame_id = sonde_frame_;
+  sonde.ns = "sonde_body";
+  sonde.id = 1;
+  sonde.type = visualization_msgs::Marker::CYLINDER;
+  sonde.action = visualization_msgs::Marker::ADD;
+  sonde.pose.orientation.w = 1.0;
+  sonde.pose.position.z = -0.15;
+  sonde.scale.x = 0.1;
+  sonde.scale.y = 0.1;
+  sonde.scale.z = 0.6;
+  sonde.color.r = 0.2;
+  sonde.color.g = 0.6;
+  sonde.color.b = 1.0;
+  sonde.color.a = 1.0;
+  markers.markers.push_back(sonde);
+  marker_pub_.publish(markers);
+}
+
+endurance_msgs::ProfileResult ProfilerRos::makeResult() const {
+  const ProfileResult& r = profiler_->result();
+  endurance_msgs::ProfileResult out;
+  out.outcome = outcomeToMsg(r.outcome);
+  out.message = r.message;
+  out.samples = static_cast<uint32_t>(r.samples);
+  out.deepest_depth = r.deepest_depth;
+  out.final_height = r.final_height;
+  out.images_taken = r.images_taken;
+  return out;
+}
+
+void ProfilerRos::publishProfile(const ros::Time& now) {
+  endurance_msgs::BinnedProfile msg;
+  msg.header.stamp = now;
+  msg.header.frame_id = map_frame_;
+  msg.cast_number = cast_number_;
+  msg.position = cast_position_;
+  msg.start_time = cast_start_;
+  msg.end_time = now;
+  msg.bin_size = profiler_->binner().binSize();
+  for (size_t k = 0; k < kInstrumentCount; ++k) msg.instrument_names.push_back(instrumentName(k));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const ProfileBin& b : profiler_->binner().bins()) {
+    endurance_msgs::ProfileBin bin;
+    bin.depth_top = b.depth_min;
+    bin.depth_bottom = b.depth_max;
+    bin.count = b.samples;
+    for (size_t k = 0; k < kInstrumentCount; ++k) {
+      bin.mean.push_back(b.mean[k]);
+      bin.std.push_back(b.count[k] >= 2 ? b.stddev[k] : nan);
+    }
+    msg.bins.push_back(bin);
+  }
+  msg.total_samples = static_cast<uint32_t>(profiler_->binner().samples().size());
+  profile_pub_.publish(msg);
+}
+
+void ProfilerRos::executeCb(const endurance_msgs::ProfileGoalConstPtr& goal) {
+  goal_running_ = true;
+  SafeStopGuard guard([this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (profiler_->active()) profiler_->requestPreempt(ros::Time::now().toSec());
+    publishSafeStop(ros::Time::now());
+    goal_running_ = false;
+  });
+  ProfileGoal g;
+  g.target_height = goal->target_height;
+  g.max_payout = goal->max_payout;
+  g.descent_speed = goal->descent_speed;
+  g.ascent_speed = goal->ascent_speed;
+  g.bin_size = goal->bin_size;
+  g.bottom_images = goal->bottom_images;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    setPriorLocked(now);
+    std::string error;
+    if (!profiler_->startCast(g, now.toSec(), &error)) {
+      endurance_msgs::ProfileResult result;
+      result.outcome = endurance_msgs::ProfileResult::OUTCOME_REJECTED;
+      result.message = error;
+      ROS_WARN_STREAM(name_ << ": goal rejected: " << error);
+      server_->setAborted(result, error);
+      return;
+    }
+    ++cast_number_;
+    cast_start_ = now;
+    cast_position_ = odom_.pose.pose.position;
+    ROS_INFO_STREAM(name_ << ": cast " << cast_number_ << " started");
+  }
+  ros::Rate rate(control_rate_);
+  bool preempt_forwarded = false;
+  while (true) {
+    if (stopping_ || !ros::ok()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      endurance_msgs::ProfileResult result = makeResult();
+      result.outcome = endurance_msgs::ProfileResult::OUTCOME_ABORTED_FAULT;
+      result.message = "profiler shutting down: winch stopped with the sonde where it is";
+      server_->setAborted(result, result.message);
+      return;  // the guard sends the stop command
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const ros::Time now = ros::Time::now();
+      if (server_->isPreemptRequested() && !preempt_forwarded) {
+        profiler_->requestPreempt(now.toSec());
+        preempt_forwarded = true;
+      }
+      stepLocked(now);
+      const ProfilerFeedback f = profiler_->feedback();
+      endurance_msgs::ProfileFeedback fb;
+      fb.state = toString(f.phase);
+      fb.sonde_depth = f.estimate.sonde_depth;
+      fb.height_above_bottom = f.estimate.state == EstimatorState::LOST ||
+                                       f.estimate.state == EstimatorState::UNINITIALIZED
+                                   ? std::numeric_limits<double>::quiet_NaN()
+                                   : f.estimate.height;
+      fb.height_sigma = f.estimate.height_sigma;
+      fb.estimator_state = toString(f.estimate.state);
+      fb.payout = f.payout;
+      fb.samples = static_cast<uint32_t>(f.samples);
+      server_->publishFeedback(fb);
+      if (!profiler_->active()) break;
+    }
+    rate.sleep();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
+  publishProfile(now);
+  endurance_msgs::ProfileResult result = makeResult();
+  result.profile = endurance_msgs::BinnedProfile();
+  const Outcome outcome = profiler_->result().outcome;
+  ROS_INFO_STREAM(name_ << ": cast " << cast_number_ << " ended: " << toString(outcome) << " ("
+                        << result.message << "), " << result.samples << " samples");
+  if (outcome == Outcome::SUCCEEDED)
+    server_->setSucceeded(result, result.message);
+  else if (outcome == Outcome::PREEMPTED)
+    server_->setPreempted(result, result.message);
+  else
+    server_->setAborted(result, result.message);
+}
+
+bool ProfilerRos::manualCb(endurance_msgs::SpoolManual::Request& req,
+                           endurance_msgs::SpoolManual::Response& res) {
+  ManualRequest m;
+  if (req.mode == endurance_msgs::SpoolManual::Request::RELATIVE)
+    m.mode = ManualRequest::Mode::RELATIVE;
+  else if (req.mode == endurance_msgs::SpoolManual::Request::TO_DEPTH)
+    m.mode = ManualRequest::Mode::TO_DEPTH;
+  else if (req.mode == endurance_msgs::SpoolManual::Request::STOW)
+    m.mode = ManualRequest::Mode::STOW;
+  else {
+    res.success = false;
+    res.message = "field 'mode' = " + std::to_string(req.mode) +
+                  " invalid; allowed 0 (RELATIVE), "
+                  "1 (TO_DEPTH), 2 (STOW)";
+    return true;
+  }
+  m.distance = req.distance;
+  m.depth = req.depth;
+  m.speed = req.speed;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string error;
+    if (goal_running_)
+      error = "a profile goal is running; preempt it first";
+    else {
+      setPriorLocked(ros::Time::now());
+      profiler_->startManual(m, ros::Time::now().toSec(), &error);
+    }
+    if (!error.empty()) {
+      res.success = false;
+      res.message = error;
+      res.payout = spooler_.payout;
+      return true;
+    }
+  }
+  // The move is stepped by the timer; this callback waits for it (on a multi-threaded queue).
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(manual_timeout_);
+  while (!stopping_ && ros::ok() && ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!profiler_->active()) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (profiler_->active()) {
+    profiler_->requestPreempt(ros::Time::now().toSec());
+    publishSafeStop(ros::Time::now());
+    res.success = false;
+    res.message = "manual move timed out (manual_timeout): stopped";
+  } else {
+    res.success = profiler_->result().outcome == Outcome::SUCCEEDED;
+    res.message = profiler_->result().message;
+  }
+  res.payout = spooler_.payout;
+  return true;
+}
+
+void ProfilerRos::timerCb(const ros::TimerEvent&) {
+  if (stopping_ || goal_running_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
+  if (profiler_->phase() == Phase::MANUAL)
+    stepLocked(now);
+  else
+    publishGeometry(now);
+}
+
+}  // namespace endurance_sonde
