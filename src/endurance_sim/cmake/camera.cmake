@@ -1,0 +1,31 @@
+# Upward camera rendering (ROS-free, OpenCV): library, its gtest and the render_frames tool.
+# Included by CMakeLists.txt after catkin_package() and include_directories(include).
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_library(endurance_sim_camera
+  src/camera/upward_camera_renderer.cpp
+)
+target_include_directories(endurance_sim_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(endurance_sim_camera ${OpenCV_LIBRARIES})
+
+# Writes N frames of a scripted ascent and their labels (`stamp,u,v`) to a directory.
+add_executable(render_frames tools/render_frames.cpp)
+target_link_libraries(render_frames endurance_sim_camera ${OpenCV_LIBRARIES})
+
+install(TARGETS endurance_sim_camera
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS render_frames RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_${PROJECT_NAME}_camera
+    test/camera/test_main.cpp
+    test/camera/test_upward_camera_renderer.cpp
+  )
+  if(TARGET test_${PROJECT_NAME}_camera)
+    target_link_libraries(test_${PROJECT_NAME}_camera endurance_sim_camera)
+  endif()
+endif()

@@ -1,0 +1,163 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "endurance_sim/camera/upward_camera_renderer.h"
+
+using endurance_sim::camera::CameraPose;
+using endurance_sim::camera::CameraSpec;
+using endurance_sim::camera::Frame;
+using endurance_sim::camera::SceneSpec;
+using endurance_sim::camera::UpwardCameraRenderer;
+
+namespace {
+
+// Brightness-weighted centre of the pixels above level within radius r of (u, v).
+cv::Point2d brightCentre(const cv::Mat& img, double u, double v, int r, int level) {
+  double su = 0.0, sv = 0.0, sw = 0.0;
+  for (int y = std::max(0, static_cast<int>(v) - r);
+       y <= std::min(img.rows - 1, static_cast<int>(v) + r); ++y) {
+    for (int x = std::max(0, static_cast<int>(u) - r);
+         x <= std::min(img.cols - 1, static_cast<int>(u) + r); ++x) {
+      const int g = img.at<uint8_t>(y, x);
+      if (g >= level) {
+        su += x;
+        sv += y;
+        sw += 1.0;
+      }
+    }
+  }
+  return sw > 0 ? cv::Point2d(su / sw, sv / sw) : cv::Point2d(-1, -1);
+}
+
+SceneSpec quietScene() {
+  SceneSpec s;
+  s.sun_spots = 0;
+  s.reflections = 0;
+  s.blink_phase = 0.1;  // lit at t = 0
+  return s;
+}
+
+}  // namespace
+
+TEST(UpwardCameraRenderer, LabelIsWhereTheLightIsDrawn) {
+  UpwardCameraRenderer r(CameraSpec(), quietScene());
+  CameraPose pose;
+  pose.x = 0.4;  // 0.4 m east of the axis, heading east: the light is behind (aft)
+  pose.depth = 6.0;
+  Frame f;
+  r.render(pose, 0.0, &f);
+  ASSERT_TRUE(f.in_view);
+  ASSERT_TRUE(f.lit);
+  ASSERT_TRUE(f.labelled);
+  // Aft of the vehicle = toward +v (image bottom) with the image top forward.
+  const double h = 6.0 + 0.5;
+  EXPECT_NEAR(f.u, 319.5, 1e-9);
+  EXPECT_NEAR(f.v, 239.5 + 500.0 * 0.4 / h, 1e-9);
+  EXPECT_NEAR(f.radius, 0.04 * 500.0 / h, 1e-9);
+  const cv::Point2d c = brightCentre(f.image, f.u, f.v, 8, 250);
+  EXPECT_NEAR(c.x, f.u, 0.5);
+  EXPECT_NEAR(c.y, f.v, 0.5);
+  // Light to the north while heading east: to the vehicle's left = +u.
+  pose.x = 0.0;
+  pose.y = -0.4;
+  r.render(pose, 0.0, &f);
+  EXPECT_GT(f.u, 319.5 + 20.0);
+  EXPECT_NEAR(f.v, 239.5, 1e-9);
+}
+
+TEST(UpwardCameraRenderer, BlinksAtItsOwnRateAndShowsAGlareWhenOff) {
+  SceneSpec s = quietScene();
+  s.blink_hz = 1.3;
+  s.blink_phase = 0.0;
+  CameraSpec cam;
+  cam.read_noise = 0.0;
+  cam.shot_noise = 0.0;
+  UpwardCameraRenderer r(cam, s);
+  CameraPose pose;
+  pose.depth = 5.0;
+  Frame on, off;
+  r.render(pose, 0.1, &on);   // phase 0.13: lit
+  r.render(pose, 0.5, &off);  // phase 0.65: dark
+  EXPECT_TRUE(on.lit);
+  EXPECT_FALSE(off.lit);
+  EXPECT_TRUE(off.in_view);
+  EXPECT_FALSE(off.labelled);  // a person sees no lamp to mark
+  EXPECT_EQ(on.image.at<uint8_t>(cvRound(on.v), cvRound(on.u)), 255);
+  EXPECT_LT(off.image.at<uint8_t>(cvRound(off.v), cvRound(off.u)), 200);
+  // The glare: a small bright spot beside the dark lens, inside where the lit lens was.
+  double mx = 0.0;
+  cv::Point at;
+  cv::minMaxLoc(off.image(cv::Rect(cvRound(off.u) - 10, cvRound(off.v) - 10, 21, 21)), nullptr, &mx,
+                nullptr, &at);
+  EXPECT_GT(mx, 200.0);
+  const double d = std::hypot(at.x - 10.0, at.y - 10.0);
+  EXPECT_GT(d, 0.5);
+  EXPECT_LT(d, on.radius + 1.0);
+  // Partial exposure across a switch gives a partial lit fraction.
+  EXPECT_NEAR(r.litFraction(0.5 / 1.3 - 0.004), 0.5, 1e-9);
+}
+
+TEST(UpwardCameraRenderer, LightHiddenOutsideTheShaftCone) {
+  UpwardCameraRenderer r(CameraSpec(), quietScene());
+  CameraPose pose;
+  pose.depth = 6.0;
+  pose.x = 2.5;  // line of sight hits the ice 2.5 * 4 / 6.5 = 1.54 m from the axis
+  Frame f;
+  r.render(pose, 0.0, &f);
+  EXPECT_FALSE(f.in_view);
+  EXPECT_FALSE(f.labelled);
+  pose.x = 1.2;  // 0.74 m: through the shaft
+  r.render(pose, 0.0, &f);
+  EXPECT_TRUE(f.in_view);
+}
+
+TEST(UpwardCameraRenderer, IceDimsWithDistanceAndDistractorsPersist) {
+  SceneSpec s;
+  s.blink_phase = 0.6;  // off: only the distractors are bright
+  s.distractor_min_range = 1.5;
+  s.distractor_max_range = 2.0;
+  CameraSpec cam;
+  cam.read_noise = 0.0;
+  cam.shot_noise = 0.0;
+  UpwardCameraRenderer r(cam, s);
+  CameraPose pose;
+  pose.x = 3.0;
+  Frame near_ice, far_ice;
+  pose.depth = 4.0;
+  r.render(pose, 0.6, &near_ice);
+  pose.depth = 12.0;
+  r.render(pose, 0.6, &far_ice);
+  // Median brightness of the ice (distractors are a small share of the pixels).
+  auto median = [](const cv::Mat& m) {
+    cv::Mat v = m.reshape(1, 1).clone();
+    cv::sort(v, v, cv::SORT_ASCENDING);
+    return v.at<uint8_t>(0, v.cols / 2);
+  };
+  EXPECT_GT(median(near_ice.image), median(far_ice.image) + 10);
+  // Sun spots and reflections are bright in every frame, lamp on or off.
+  pose.depth = 7.0;
+  pose.x = 0.0;
+  int bright_frames = 0;
+  for (int k = 0; k < 10; ++k) {
+    Frame f;
+    r.render(pose, 0.13 * k, &f);
+    cv::Mat mask = f.image >= 250;
+    // Exclude the light itself.
+    cv::circle(mask, cv::Point(cvRound(f.u), cvRound(f.v)), 15, cv::Scalar(0), cv::FILLED);
+    bright_frames += cv::countNonZero(mask) > 20 ? 1 : 0;
+  }
+  EXPECT_EQ(bright_frames, 10);
+}
+
+TEST(UpwardCameraRenderer, RejectsBadSpecs) {
+  CameraSpec cam;
+  cam.fx = -1.0;
+  EXPECT_THROW(UpwardCameraRenderer(cam, SceneSpec()), std::invalid_argument);
+  SceneSpec s;
+  s.blink_duty = 1.5;
+  EXPECT_NE(UpwardCameraRenderer::validate(CameraSpec(), s).find("blink_duty"), std::string::npos);
+}

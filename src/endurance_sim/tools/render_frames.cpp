@@ -1,0 +1,218 @@
+// render_frames: writes scripted ascents under the melt hole as seen by the upward camera.
+//
+//   render_frames --out DIR [--ascents N] [--frames N | --duration S] [--rate HZ (0 = 6 and 30
+//                 Hz alternately)] [--blink-min HZ] [--blink-max HZ] [--width W --height H]
+//                 [--seed S] [--format png|pgm]
+//
+// For each ascent DIR/ascent_NNN/ holds frame_NNNNNN.png, labels.csv (`stamp,u,v`, u and v empty
+// where the light is not visible: what a person labelling by hand writes), truth.csv
+// (`stamp,u,v,in_view,lit`) and camera.csv (`width,height,fx,fy,cx,cy`).
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "endurance_sim/camera/upward_camera_renderer.h"
+
+namespace {
+
+using endurance_sim::camera::CameraPose;
+using endurance_sim::camera::CameraSpec;
+using endurance_sim::camera::Frame;
+using endurance_sim::camera::SceneSpec;
+using endurance_sim::camera::UpwardCameraRenderer;
+
+struct Options {
+  std::string out;
+  int ascents = 1;
+  int frames = 0;          // 0 = from duration
+  double duration = 8.0;   // [s]
+  double rate = 30.0;      // [Hz], 0 = 6 and 30 alternately
+  double blink_min = 0.8;  // [Hz]
+  double blink_max = 2.0;  // [Hz]
+  int width = 640;
+  int height = 480;
+  unsigned seed = 1;
+  std::string format = "png";
+};
+
+void usage() {
+  std::cerr << "usage: render_frames --out DIR [--ascents N] [--frames N | --duration S] "
+               "[--rate HZ] [--blink-min HZ] [--blink-max HZ] [--width W] [--height H] "
+               "[--seed S] [--format png|pgm]\n";
+}
+
+bool parse(int argc, char** argv, Options* o, std::string* error) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) {
+      *error = "missing value after " + a;
+      return false;
+    }
+    const std::string v = argv[++i];
+    try {
+      if (a == "--out") {
+        o->out = v;
+      } else if (a == "--ascents") {
+        o->ascents = std::stoi(v);
+      } else if (a == "--frames") {
+        o->frames = std::stoi(v);
+      } else if (a == "--duration") {
+        o->duration = std::stod(v);
+      } else if (a == "--rate") {
+        o->rate = std::stod(v);
+      } else if (a == "--blink-min") {
+        o->blink_min = std::stod(v);
+      } else if (a == "--blink-max") {
+        o->blink_max = std::stod(v);
+      } else if (a == "--width") {
+        o->width = std::stoi(v);
+      } else if (a == "--height") {
+        o->height = std::stoi(v);
+      } else if (a == "--seed") {
+        o->seed = static_cast<unsigned>(std::stoul(v));
+      } else if (a == "--format") {
+        o->format = v;
+      } else {
+        *error = "unknown option " + a;
+        return false;
+      }
+    } catch (const std::exception&) {
+      *error = "bad value '" + v + "' for " + a;
+      return false;
+    }
+  }
+  if (o->out.empty()) {
+    *error = "--out DIR is required";
+  } else if (o->ascents < 1 || o->ascents > 1000) {
+    *error = "--ascents must be in [1, 1000]";
+  } else if (o->frames < 0 || o->frames > 100000) {
+    *error = "--frames must be in [0, 100000]";
+  } else if (!(o->duration > 0.0) || !(o->duration <= 3600.0)) {
+    *error = "--duration must be in (0, 3600] s";
+  } else if (!(o->rate >= 0.0) || !(o->rate <= 500.0)) {
+    *error = "--rate must be in [0, 500] Hz (0 = 6 and 30 Hz alternately)";
+  } else if (!(o->blink_min > 0.0) || !(o->blink_max >= o->blink_min) || o->blink_max > 20.0) {
+    *error = "--blink-min/--blink-max must satisfy 0 < min <= max <= 20 Hz";
+  } else if (o->width < 16 || o->width > 8192 || o->height < 16 || o->height > 8192) {
+    *error = "--width/--height must be in [16, 8192]";
+  } else if (o->format != "png" && o->format != "pgm") {
+    *error = "--format must be png or pgm";
+  }
+  return error->empty();
+}
+
+bool makeDir(const std::string& d) { return mkdir(d.c_str(), 0755) == 0 || errno == EEXIST; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::string error;
+  if (!parse(argc, argv, &o, &error)) {
+    std::cerr << "render_frames: " << error << "\n";
+    usage();
+    return 2;
+  }
+  if (!makeDir(o.out)) {
+    std::cerr << "render_frames: cannot create " << o.out << ": " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int a = 0; a < o.ascents; ++a) {
+    const double rate = o.rate > 0.0 ? o.rate : (a % 2 == 0 ? 6.0 : 30.0);
+    const int n = o.frames > 0 ? o.frames : static_cast<int>(std::lround(o.duration * rate));
+    const double duration = n / rate;
+    CameraSpec cam;
+    cam.width = o.width;
+    cam.height = o.height;
+    cam.fx = cam.fy = 500.0 * o.width / 640.0;
+    cam.cx = 0.5 * o.width - 0.5;
+    cam.cy = 0.5 * o.height - 0.5;
+    SceneSpec scene;
+    scene.blink_hz = o.blink_min + (o.blink_max - o.blink_min) * unit(rng);
+    scene.blink_phase = unit(rng);  // the lamp's clock is not the camera's
+    scene.seed = o.seed * 1000u + static_cast<unsigned>(a);
+    UpwardCameraRenderer renderer(cam, scene);
+
+    char dir[4096];
+    std::snprintf(dir, sizeof(dir), "%s/ascent_%03d", o.out.c_str(), a);
+    if (!makeDir(dir)) {
+      std::cerr << "render_frames: cannot create " << dir << ": " << std::strerror(errno) << "\n";
+      return 1;
+    }
+    const std::string d = dir;
+    FILE* labels = std::fopen((d + "/labels.csv").c_str(), "w");
+    FILE* truth = std::fopen((d + "/truth.csv").c_str(), "w");
+    FILE* camf = std::fopen((d + "/camera.csv").c_str(), "w");
+    if (labels == nullptr || truth == nullptr || camf == nullptr) {
+      std::cerr << "render_frames: cannot write in " << d << "\n";
+      return 1;
+    }
+    std::fprintf(camf, "width,height,fx,fy,cx,cy\n%d,%d,%.6f,%.6f,%.6f,%.6f\n", cam.width,
+                 cam.height, cam.fx, cam.fy, cam.cx, cam.cy);
+    std::fclose(camf);
+    std::fprintf(labels, "stamp,u,v\n");
+    std::fprintf(truth, "stamp,u,v,in_view,lit\n");
+
+    // Scripted ascent: start up to 1 m off the axis, close in on it while rising from 6.5 m to
+    // 1.5 m with a slow sway, heading drifting.
+    const double r0 = 1.0 * std::sqrt(unit(rng));
+    const double bearing = 2.0 * M_PI * unit(rng);
+    const double yaw0 = 2.0 * M_PI * unit(rng);
+    const double sway_phase = 2.0 * M_PI * unit(rng);
+    auto pose_at = [&](double t) {
+      CameraPose p;
+      const double r = r0 * std::exp(-t / 3.0);
+      const double sway = 0.03 * std::sin(2.0 * M_PI * 0.2 * t + sway_phase);  // [m]
+      p.x = r * std::cos(bearing) + sway;
+      p.y = r * std::sin(bearing) + 0.5 * sway;
+      p.depth = 6.5 - 5.0 * t / std::max(duration, 1e-9);
+      p.yaw = yaw0 + 0.05 * t;
+      return p;
+    };
+    const double stamp0 = 1000.0 + 100.0 * a;  // [s]
+    Frame f;
+    for (int k = 0; k < n; ++k) {
+      const double t = k / rate;
+      CameraPose p = pose_at(t);
+      const CameraPose q = pose_at(t + 0.01);
+      p.vx = (q.x - p.x) / 0.01;
+      p.vy = (q.y - p.y) / 0.01;
+      renderer.render(p, t, &f);
+      char name[64];
+      std::snprintf(name, sizeof(name), "/frame_%06d.%s", k, o.format.c_str());
+      if (!cv::imwrite(d + name, f.image, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+        std::cerr << "render_frames: cannot write " << d << name << "\n";
+        return 1;
+      }
+      const double stamp = stamp0 + t;
+      if (f.labelled) {
+        std::fprintf(labels, "%.9f,%.3f,%.3f\n", stamp, f.u, f.v);
+      } else {
+        std::fprintf(labels, "%.9f,,\n", stamp);
+      }
+      if (f.in_view) {
+        std::fprintf(truth, "%.9f,%.3f,%.3f,1,%d\n", stamp, f.u, f.v, f.lit ? 1 : 0);
+      } else {
+        std::fprintf(truth, "%.9f,,,0,%d\n", stamp, f.lit ? 1 : 0);
+      }
+    }
+    std::fclose(labels);
+    std::fclose(truth);
+    std::cerr << "render_frames: " << d << ": " << n << " frames at " << rate << " Hz, blink "
+              << scene.blink_hz << " Hz\n";
+  }
+  return 0;
+}
