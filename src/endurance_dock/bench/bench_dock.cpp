@@ -139,17 +139,17 @@ bool loadAscent(const std::string& dir, Ascent* a) {
   return !a->frames.empty();
 }
 
-std::vector<Ascent> loadDirectory(const std::string& root) {
-  std::vector<Ascent> out;
+// Ascent directories under root (root itself when it holds one ascent).
+std::vector<std::string> ascentDirs(const std::string& root) {
+  std::vector<std::string> out;
   for (const std::string& n : listDir(root)) {
-    Ascent a;
-    if (loadAscent(root + "/" + n, &a)) {
-      out.push_back(std::move(a));
+    const std::string d = root + "/" + n;
+    if (std::ifstream(d + "/labels.csv")) {
+      out.push_back(d);
     }
   }
-  Ascent a;
-  if (out.empty() && loadAscent(root, &a)) {
-    out.push_back(std::move(a));
+  if (out.empty() && std::ifstream(root + "/labels.csv")) {
+    out.push_back(root);
   }
   return out;
 }
@@ -310,28 +310,57 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
 int main() {
   cv::setNumThreads(1);  // one core
   endurance_dock::ExtractorParams ep;
-  std::vector<Ascent> ascents;
+  // Ascents are loaded one at a time (a directory of rendered ascents does not fit in memory).
+  std::vector<std::string> dirs;
   const char* dir = std::getenv("ENDURANCE_DOCK_FRAMES");
   if (dir != nullptr && *dir != '\0') {
-    ascents = loadDirectory(dir);
-    if (ascents.empty()) {
-      std::cerr << "bench_dock: no readable ascents in ENDURANCE_DOCK_FRAMES=" << dir
+    dirs = ascentDirs(dir);
+    if (dirs.empty()) {
+      std::cerr << "bench_dock: no ascents (labels.csv) in ENDURANCE_DOCK_FRAMES=" << dir
                 << "; using synthetic frames instead\n";
     } else {
-      std::cerr << "bench_dock: " << ascents.size() << " ascents from " << dir << "\n";
+      std::cerr << "bench_dock: " << dirs.size() << " ascents from " << dir << "\n";
     }
   } else {
     std::cerr << "bench_dock: ENDURANCE_DOCK_FRAMES is not set; drawing simple synthetic "
                  "ascents (discs on a textured background) instead of rendered frames\n";
   }
-  if (ascents.empty()) {
-    ascents = synthesise(30);
+  std::vector<Ascent> synthetic;
+  if (dirs.empty()) {
+    synthetic = synthesise(30);
+  }
+  const std::size_t n_ascents = dirs.empty() ? synthetic.size() : dirs.size();
+  auto get = [&](std::size_t i, Ascent* a) {
+    if (dirs.empty()) {
+      *a = synthetic[i];
+      return true;
+    }
+    if (!loadAscent(dirs[i], a)) {
+      std::cerr << "bench_dock: skipping unreadable ascent " << dirs[i] << "\n";
+      return false;
+    }
+    return true;
+  };
+  Ascent first;
+  std::size_t first_index = 0;
+  while (first_index < n_ascents && !get(first_index, &first)) {
+    ++first_index;
+  }
+  if (first.frames.empty()) {
+    std::cerr << "bench_dock: no frames\n";
+    return 1;
   }
 
   // Speed: up to 300 frames of 640x480 from the ascents, and the same upscaled to 1280x960.
   std::vector<cv::Mat> f640;
   std::vector<cv::Mat> f1280;
-  for (const Ascent& a : ascents) {
+  for (std::size_t i = first_index; i < n_ascents && f640.size() < 300; ++i) {
+    Ascent a;
+    if (i == first_index) {
+      a = first;
+    } else if (!get(i, &a)) {
+      continue;
+    }
     for (const cv::Mat& f : a.frames) {
       if (f640.size() < 300) {
         cv::Mat g = f;
@@ -347,7 +376,7 @@ int main() {
     cv::resize(f, g, cv::Size(1280, 960), 0, 0, cv::INTER_LINEAR);
     f1280.push_back(g);
   }
-  endurance_dock::CameraIntrinsics k640 = ascents.front().camera;
+  endurance_dock::CameraIntrinsics k640 = first.camera;
   k640.width = 640;
   k640.height = 480;
   endurance_dock::CameraIntrinsics k1280 = k640;
@@ -375,7 +404,13 @@ int main() {
   double sum_px = 0.0;
   int n_px = 0;
   int never = 0;
-  for (const Ascent& a : ascents) {
+  std::size_t evaluated = 0;
+  for (std::size_t i = 0; i < n_ascents; ++i) {
+    Ascent a;
+    if (!get(i, &a)) {
+      continue;
+    }
+    ++evaluated;
     const Table t = evaluate(a, ep);
     acq_max = std::max(acq_max, t.acquisition);
     mis += t.misclassified;
@@ -388,7 +423,7 @@ int main() {
               << ", misclassified " << t.misclassified << ", mean "
               << (t.n_px ? t.sum_px / t.n_px : 0.0) << " px\n";
   }
-  std::printf("BENCH dock_ascents %zu count\n", ascents.size());
+  std::printf("BENCH dock_ascents %zu count\n", evaluated);
   std::printf("BENCH dock_acquisition_s_max %.3f s\n", acq_max);
   std::printf("BENCH dock_misclassifications %d count\n", mis);
   std::printf("BENCH dock_drops %d count\n", drops);
