@@ -2,18 +2,18 @@
 # Included by CMakeLists.txt after catkin_package() and include_directories(include).
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
 
-add_library(endurance_sim_camera
+add_library(${PROJECT_NAME}_camera
   src/camera/upward_camera_renderer.cpp
 )
-target_include_directories(endurance_sim_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(endurance_sim_camera ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
 
 # Writes N frames of a scripted ascent and their labels (`stamp,u,v`) to a directory.
 add_executable(render_frames tools/render_frames.cpp)
-target_link_libraries(render_frames endurance_sim_camera ${OpenCV_LIBRARIES})
+target_link_libraries(render_frames ${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
 
-install(TARGETS endurance_sim_camera
+install(TARGETS ${PROJECT_NAME}_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -26,6 +26,6 @@ if(CATKIN_ENABLE_TESTING)
     test/camera/test_upward_camera_renderer.cpp
   )
   if(TARGET test_${PROJECT_NAME}_camera)
-    target_link_libraries(test_${PROJECT_NAME}_camera endurance_sim_camera)
+    target_link_libraries(test_${PROJECT_NAME}_camera ${PROJECT_NAME}_camera)
   endif()
 endif()
