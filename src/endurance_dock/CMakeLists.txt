@@ -22,10 +22,10 @@ include_directories(include ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core
   src/camera_model.cpp
   src/candidate_extractor.cpp
-  src/light_tracker.cpp
-  src/spiral_planner.cpp
   src/controllers.cpp
   src/docking_state_machine.cpp
+  src/light_tracker.cpp
+  src/spiral_planner.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 
@@ -47,6 +47,7 @@ if(benchmark_FOUND)
   add_executable(bench_dock bench/bench_dock.cpp)
   target_include_directories(bench_dock PRIVATE test)
   target_link_libraries(bench_dock ${PROJECT_NAME}_core ${OpenCV_LIBRARIES} benchmark::benchmark)
+  install(TARGETS bench_dock RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -16,5 +16,4 @@
   <depend>libopencv-dev</depend>
 
   <test_depend>gtest</test_depend>
-  <test_depend>benchmark</test_depend>
 </package>
