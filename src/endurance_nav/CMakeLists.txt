@@ -7,17 +7,34 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+set(ROS_DEPS
+  diagnostic_msgs
+  diagnostic_updater
+  endurance_msgs
+  geometry_msgs
+  nav_msgs
+  nodelet
+  pluginlib
+  rosbag
+  roscpp
+  sensor_msgs
+  tf2
+  tf2_eigen
+  tf2_msgs
+  tf2_ros
+)
+find_package(catkin REQUIRED COMPONENTS ${ROS_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS ${ROS_DEPS}
   DEPENDS EIGEN3
 )
 
-include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS})
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: no ROS header anywhere in these sources.
 add_library(${PROJECT_NAME}_core
@@ -30,14 +47,31 @@ add_library(${PROJECT_NAME}_core
   src/water_density.cpp
 )
 
-install(TARGETS ${PROJECT_NAME}_core
+# ROS wrappers: message conversions, parameters, bag replay; the nodelet; the replay tool.
+add_library(${PROJECT_NAME}_ros
+  src/ros/replay.cpp
+  src/ros/ros_interface.cpp
+)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(${PROJECT_NAME}_nodelet src/ros/nav_filter_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+
+add_executable(nav_replay tools/nav_replay.cpp)
+target_link_libraries(nav_replay ${PROJECT_NAME}_ros)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+install(TARGETS nav_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(benchmark_FOUND)
   add_executable(bench_nav bench/bench_nav.cpp)

@@ -1,0 +1,60 @@
+# endurance_nav/NavFilterNodelet parameters (private namespace). Defaults are in code; this file
+# documents them. Units SI, frames REP-103/105.
+map_frame: map
+odom_frame: odom
+base_frame: base_link
+publish_tf: true            # map->odom and odom->base_link
+use_tf_mounting: true       # read sensor mounting (base_link->*_link, map->usbl_transponder) from tf
+tf_wait: 5.0                # [s] wall time to wait for tf at start, 0..120, then the values below
+mounting:                   # fallbacks = src/endurance_mission/urdf/endurance.urdf
+  imu:  {xyz: [0.0, 0.0, 0.10], rpy: [0.0, 0.0, 0.0]}
+  dvl:  {xyz: [0.30, 0.0, -0.86], rpy: [0.0, 0.0, 0.0]}
+  usbl: {xyz: [-0.35, 0.25, -0.90], rpy: [0.0, 0.0, 0.0]}
+  depth_fwd: {xyz: [0.70, 0.0, -0.30]}
+  depth_aft: {xyz: [-0.70, 0.0, -0.30]}
+transponder: {xyz: [3.0, 0.0, -8.0]}   # [m] map, fallback of tf map->usbl_transponder
+initial_position: [0.0, 0.0, -5.0]     # [m] map, where the filter starts (at the melt hole)
+initial_horizontal_sigma: 0.5          # [m]
+water:
+  gravity: 9.80665                     # [m/s^2] 9.7..9.9
+  surface_pressure: 101325.0           # [Pa] at the water line in the melt hole
+  density: 1000.0                      # [kg/m^3] uniform column, 900..1400, unless a profile is set
+  # profile_depths: [0.0, 12.0, 20.0, 40.0]            # [m] strictly increasing
+  # profile_densities: [1000.0, 1000.5, 1080.0, 1110.0]  # [kg/m^3] (fresh lens over brine)
+odom:
+  accel_noise: 0.02          # [m/s^2/sqrt(Hz)]
+  accel_bias_walk: 0.0002    # [m/s^2/sqrt(s)]
+  dvl_sigma: 0.003           # [m/s]
+  dvl_sigma_scale: 0.003     # [-]
+  drift_fraction: 0.002      # [-] DR 1-sigma per distance (spec 0.2 %)
+dvl:
+  min_altitude: 0.5          # [m] DVL minimum range
+  max_altitude: 100.0        # [m]
+  min_beams: 3               # 3..4
+depth:
+  sigma: 0.02                # [m]
+  disagreement_bound: 0.3    # [m] between the two sensors
+  jump_threshold: 0.3        # [m]
+  stuck_window: 5.0          # [s]
+usbl:
+  sigma_constant: 0.9        # [m]
+  sigma_per_range: 0.019     # [-]
+  gate_chi2: 13.82           # 2 dof 99.9 %
+  gate_cap_sigma: 3.0        # [m] cap of the DR sigma inside the gates
+  bias_chi2: 13.82
+  window_size: 8
+  confirm_count: 4
+  hold_timeout: 30.0         # [s]
+  max_fix_age: 60.0          # [s]
+  # no_trust_zones: [[[x, y], [x, y], [x, y]], ...]   # polygons in map (shallow margins)
+  # reflectors: [[[-1262, -760], [-1248, -420], [-1240, -60], [-1246, 300], [-1258, 560], [-1270, 760]]]
+  reflector_clearance: 30.0  # [m] distrust fixes this close to a reflector polyline (glacier face)
+aided_timeout: 60.0          # [s]
+restore_speed_sigma: 0.1     # [m/s] unknown motion while the filter was down
+checkpoint_file: ""          # e.g. /var/lib/endurance/nav.ckpt; empty disables checkpoints
+checkpoint_period: 1.0       # [s] 0.05..3600
+resume_max_age: 600.0        # [s] older checkpoints are ignored
+orientation_sigma: 0.01      # [rad] AHRS attitude 1-sigma for the odometry covariance
+rate_sigma: 0.005            # [rad/s]
+status_rate: 1.0             # [Hz] nav/status and diagnostics
+odom_decimation: 1           # publish nav/odom every Nth AHRS sample

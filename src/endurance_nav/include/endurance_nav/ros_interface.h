@@ -1,0 +1,77 @@
+// ROS side of endurance_nav (not part of the core): message <-> core conversions, sensor mounting
+// from tf or parameters, parameter loading. Shared by the nodelet and the nav_replay tool.
+#pragma once
+
+#include "endurance_nav/nav_filter.h"
+
+#include <endurance_msgs/Dvl.h>
+#include <endurance_msgs/NavStatus.h>
+#include <endurance_msgs/UsblFix.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/node_handle.h>
+#include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/Imu.h>
+#include <tf2/buffer_core.h>
+
+#include <Eigen/Geometry>
+
+#include <string>
+
+namespace endurance_nav {
+
+struct RosFrames {
+  std::string map = "map";
+  std::string odom = "odom";
+  std::string base = "base_link";
+  std::string imu = "imu_link";
+  std::string dvl = "dvl_link";
+  std::string usbl = "usbl_link";
+  std::string depth_fwd = "depth_fwd_link";
+  std::string depth_aft = "depth_aft_link";
+  std::string transponder = "usbl_transponder";
+};
+
+/// Sensor frames in base_link, the transponder in map.
+struct Mounting {
+  Eigen::Isometry3d imu = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d dvl = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d usbl = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d depth_fwd = Eigen::Vector3d::Zero();
+  Eigen::Vector3d depth_aft = Eigen::Vector3d::Zero();
+  Eigen::Vector3d transponder = Eigen::Vector3d::Zero();
+};
+
+/// The values of src/endurance_mission/urdf/endurance.urdf and config/frames.yaml.
+Mounting defaultMounting();
+
+/// Fills whatever of `mounting` tf knows; returns the frames it could not find (empty = all).
+std::string lookupMounting(const tf2::BufferCore& buffer, const RosFrames& frames,
+                           Mounting* mounting);
+
+void applyMounting(const Mounting& mounting, NavFilterConfig* config);
+
+/// Reads the filter's private parameters (defaults in code); throws std::invalid_argument naming
+/// the parameter and its allowed range.
+NavFilterConfig loadConfig(const ros::NodeHandle& pnh, Mounting* mounting, RosFrames* frames);
+
+ImuSample toCore(const sensor_msgs::Imu& msg, const Eigen::Isometry3d& imu_in_base);
+DvlSample toCore(const endurance_msgs::Dvl& msg);
+PressureSample toCore(const sensor_msgs::FluidPressure& msg, int sensor);
+/// False when the fix is flagged invalid by the USBL system.
+bool toCore(const endurance_msgs::UsblFix& msg, UsblFix* fix);
+
+nav_msgs::Odometry toOdometry(const NavState& state, const RosFrames& frames,
+                              double orientation_variance, double rate_variance);
+geometry_msgs::TransformStamped mapToOdom(const NavState& state, const RosFrames& frames);
+geometry_msgs::TransformStamped odomToBase(const NavState& state, const RosFrames& frames);
+endurance_msgs::NavStatus toStatus(const NavState& state, const RosFrames& frames, bool started,
+                                   bool resumed);
+geometry_msgs::PoseWithCovarianceStamped toFixPose(const FixReport& report, const RosFrames& frames,
+                                                   double vehicle_z);
+
+/// sqrt of the larger eigenvalue of the horizontal position covariance [m].
+double largerSigma(const Eigen::Matrix3d& position_covariance);
+
+}  // namespace endurance_nav

@@ -1,0 +1,230 @@
+#include "endurance_nav/replay.h"
+
+#include "endurance_nav/ros_interface.h"
+
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <sys/stat.h>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+namespace endurance_nav {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+struct Track {
+  std::unique_ptr<NavFilter> filter;
+  std::ofstream csv;
+  double next_write = -1e300;
+};
+
+void writeRow(Track* t, double rate) {
+  const NavState s = t->filter->state();
+  if (!t->csv.is_open() || s.stamp < t->next_write) return;
+  t->next_write = s.stamp + 1.0 / rate;
+  t->csv << s.stamp << ',' << s.position.x() << ',' << s.position.y() << ',' << s.position.z()
+         << ',' << s.velocity.x() << ',' << s.velocity.y() << ',' << s.velocity.z() << ','
+         << largerSigma(s.position_covariance) << ',' << (s.status.dvl_lock ? 1 : 0) << ','
+         << (s.status.aided ? 1 : 0) << '\n';
+}
+
+}  // namespace
+
+ReplayResult replayBag(const ReplayOptions& o) {
+  ReplayResult result;
+  if (!(o.trajectory_rate > 0.0 && o.trajectory_rate <= 1000.0)) {
+    result.error = "trajectory_rate must be in (0, 1000] Hz";
+    return result;
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  rosbag::Bag bag;
+  try {
+    bag.open(o.bag, rosbag::bagmode::Read);
+  } catch (const std::exception& e) {
+    result.error = "cannot open bag '" + o.bag + "': " + e.what();
+    return result;
+  }
+  try {
+    // Mounting: URDF defaults, overridden by /tf_static recorded in the bag.
+    Mounting mounting = defaultMounting();
+    RosFrames frames;
+    {
+      tf2::BufferCore buffer(ros::Duration(1e6));
+      bool any = false;
+      rosbag::View tf_view(bag,
+                           rosbag::TopicQuery(std::vector<std::string>{"/tf_static", "tf_static"}));
+      for (const auto& m : tf_view) {
+        const auto tf = m.instantiate<tf2_msgs::TFMessage>();
+        if (!tf) continue;
+        for (const auto& t : tf->transforms) buffer.setTransform(t, "bag", true);
+        any = true;
+      }
+      const std::string missing = any ? lookupMounting(buffer, frames, &mounting) : "all";
+      result.mounting_source =
+          missing.empty() ? "tf_static in the bag" : "URDF defaults for: " + missing;
+    }
+    NavFilterConfig config;
+    applyMounting(mounting, &config);
+    config.validate();
+
+    if (!o.out_dir.empty()) ::mkdir(o.out_dir.c_str(), 0755);
+    auto open = [&](const std::string& name, const char* header) {
+      std::ofstream f;
+      if (o.out_dir.empty()) return f;
+      f.open(o.out_dir + "/" + name);
+      f.precision(12);
+      f << header << '\n';
+      return f;
+    };
+    const char* header = "stamp,x,y,z,vx,vy,vz,sigma_xy,dvl_lock,aided";
+    Track dr, aided;
+    dr.filter = std::make_unique<NavFilter>(config);
+    dr.csv = open("trajectory_dr.csv", header);
+    if (o.use_usbl) {
+      aided.filter = std::make_unique<NavFilter>(config);
+      aided.csv = open("trajectory_aided.csv", header);
+    }
+    std::ofstream truth_csv = open("ground_truth.csv", "stamp,x,y,z");
+    std::ofstream error_csv = open("error_over_time.csv", "stamp,error_dr,error_aided");
+    std::ofstream fixes_csv =
+        open("fixes.csv", "stamp,x,y,sigma,range,bearing,gate_statistic,verdict");
+    if (!o.out_dir.empty() && !dr.csv.is_open()) {
+      result.error = "cannot write into output directory '" + o.out_dir + "'";
+      return result;
+    }
+
+    std::optional<Eigen::Vector3d> truth;
+    double next_truth_write = -1e300, next_error_write = -1e300;
+    double first = -1.0, last = -1.0;
+    rosbag::View view(bag);
+    for (const auto& m : view) {
+      const std::string& topic = m.getTopic();
+      if (endsWith(topic, o.imu_topic)) {
+        const auto msg = m.instantiate<sensor_msgs::Imu>();
+        if (!msg) continue;
+        const ImuSample s = toCore(*msg, mounting.imu);
+        if (first < 0.0) first = s.stamp;
+        last = s.stamp;
+        dr.filter->addImu(s);
+        writeRow(&dr, o.trajectory_rate);
+        if (aided.filter) {
+          aided.filter->addImu(s);
+          writeRow(&aided, o.trajectory_rate);
+        }
+        ++result.input_messages;
+      } else if (endsWith(topic, o.dvl_topic)) {
+        const auto msg = m.instantiate<endurance_msgs::Dvl>();
+        if (!msg) continue;
+        const DvlSample s = toCore(*msg);
+        dr.filter->addDvl(s);
+        if (aided.filter) aided.filter->addDvl(s);
+        ++result.input_messages;
+      } else if (endsWith(topic, o.depth_fwd_topic) || endsWith(topic, o.depth_aft_topic)) {
+        const auto msg = m.instantiate<sensor_msgs::FluidPressure>();
+        if (!msg) continue;
+        const PressureSample s = toCore(*msg, endsWith(topic, o.depth_fwd_topic) ? 0 : 1);
+        dr.filter->addPressure(s);
+        if (aided.filter) aided.filter->addPressure(s);
+        ++result.input_messages;
+      } else if (endsWith(topic, o.usbl_topic)) {
+        const auto msg = m.instantiate<endurance_msgs::UsblFix>();
+        if (!msg || !aided.filter) continue;
+        UsblFix fix;
+        if (toCore(*msg, &fix)) aided.filter->addUsbl(fix);
+        ++result.input_messages;
+        for (const auto& r : aided.filter->takeFixReports()) {
+          if (fixes_csv.is_open()) {
+            fixes_csv << r.stamp << ',' << r.position.x() << ',' << r.position.y() << ',' << r.sigma
+                      << ',' << r.range << ',' << r.bearing << ',' << r.gate_statistic << ','
+                      << verdictName(r.verdict) << '\n';
+          }
+        }
+      } else if (endsWith(topic, o.truth_topic)) {
+        const auto msg = m.instantiate<nav_msgs::Odometry>();
+        if (!msg) continue;
+        truth = Eigen::Vector3d(msg->pose.pose.position.x, msg->pose.pose.position.y,
+                                msg->pose.pose.position.z);
+        const double t = msg->header.stamp.toSec();
+        if (truth_csv.is_open() && t >= next_truth_write) {
+          next_truth_write = t + 1.0 / o.trajectory_rate;
+          truth_csv << t << ',' << truth->x() << ',' << truth->y() << ',' << truth->z() << '\n';
+        }
+        if (error_csv.is_open() && t >= next_error_write && dr.filter->initialized()) {
+          next_error_write = t + 1.0;
+          const double e_dr = (dr.filter->state().position - *truth).head<2>().norm();
+          const double e_aided =
+              aided.filter ? (aided.filter->state().position - *truth).head<2>().norm() : -1.0;
+          error_csv << t << ',' << e_dr << ',' << e_aided << '\n';
+        }
+      }
+    }
+    if (first < 0.0) {
+      result.error = "no IMU messages on a topic ending in '" + o.imu_topic + "'";
+      return result;
+    }
+    result.bag_duration = last - first;
+    const NavState s_dr = dr.filter->state();
+    result.distance = s_dr.status.distance_travelled;
+    result.final_hole_distance_dr = s_dr.position.head<2>().norm();
+    if (aided.filter) {
+      // Decide fixes still held for their consistency window.
+      const NavState s_aided = aided.filter->state();
+      result.final_hole_distance_aided = s_aided.position.head<2>().norm();
+      result.fixes_accepted = s_aided.status.fixes_accepted;
+      result.fixes_rejected = s_aided.status.fixes_rejected;
+    }
+    if (truth) {
+      result.have_truth = true;
+      result.return_error_dr = (s_dr.position - *truth).head<2>().norm();
+      if (aided.filter) {
+        result.return_error_aided = (aided.filter->state().position - *truth).head<2>().norm();
+      }
+    }
+  } catch (const std::exception& e) {
+    result.error = std::string("while reading '") + o.bag + "': " + e.what();
+    return result;
+  }
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.ok = true;
+  if (!o.out_dir.empty()) {
+    std::ofstream j(o.out_dir + "/summary.json");
+    j.precision(10);
+    j << "{\n"
+      << "  \"bag\": \"" << o.bag << "\",\n"
+      << "  \"usbl\": " << (o.use_usbl ? "true" : "false") << ",\n"
+      << "  \"mounting\": \"" << result.mounting_source << "\",\n"
+      << "  \"duration_s\": " << result.bag_duration << ",\n"
+      << "  \"wall_time_s\": " << result.wall_time << ",\n"
+      << "  \"x_realtime\": "
+      << (result.wall_time > 0.0 ? result.bag_duration / result.wall_time : 0.0) << ",\n"
+      << "  \"input_messages\": " << result.input_messages << ",\n"
+      << "  \"distance_travelled_m\": " << result.distance << ",\n"
+      << "  \"have_ground_truth\": " << (result.have_truth ? "true" : "false") << ",\n"
+      << "  \"return_error_dr_m\": " << result.return_error_dr << ",\n"
+      << "  \"return_error_aided_m\": " << result.return_error_aided << ",\n"
+      << "  \"final_distance_from_hole_dr_m\": " << result.final_hole_distance_dr << ",\n"
+      << "  \"final_distance_from_hole_aided_m\": " << result.final_hole_distance_aided << ",\n"
+      << "  \"fixes_accepted\": " << result.fixes_accepted << ",\n"
+      << "  \"fixes_rejected\": " << result.fixes_rejected << ",\n"
+      << "  \"error_over_time_csv\": " << (result.have_truth ? "\"error_over_time.csv\"" : "null")
+      << "\n"
+      << "}\n";
+  }
+  return result;
+}
+
+}  // namespace endurance_nav
