@@ -3,13 +3,23 @@ project(endurance_driver)
 
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  diagnostic_updater
+  endurance_msgs
+  geometry_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+)
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+  CATKIN_DEPENDS diagnostic_updater endurance_msgs geometry_msgs nodelet pluginlib roscpp
+    sensor_msgs
   DEPENDS Boost
 )
 
@@ -36,6 +46,21 @@ add_library(${PROJECT_NAME}_core
 )
 target_link_libraries(${PROJECT_NAME}_core ${Boost_LIBRARIES})
 
+# Thin ROS wrappers: one nodelet per device over the core.
+add_library(${PROJECT_NAME}_nodelets
+  src/nodelets/ahrs_nodelet.cpp
+  src/nodelets/altimeter_nodelet.cpp
+  src/nodelets/depth_nodelet.cpp
+  src/nodelets/driver_nodelet.cpp
+  src/nodelets/dvl_nodelet.cpp
+  src/nodelets/sonde_nodelet.cpp
+  src/nodelets/spooler_nodelet.cpp
+  src/nodelets/usbl_nodelet.cpp
+)
+target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
+
 add_executable(endurance_decode tools/endurance_decode.cpp)
 target_link_libraries(endurance_decode ${PROJECT_NAME}_core)
 
@@ -45,13 +70,15 @@ if(benchmark_FOUND)
   install(TARGETS bench_parsers RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS endurance_decode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS fuzz/run_fuzz.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(yaml-cpp REQUIRED)
@@ -72,4 +99,12 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_transport test/test_main.cpp test/test_transport.cpp)
   target_link_libraries(test_transport ${PROJECT_NAME}_core util pthread)
+
+  # Nodelets against emulated devices over loopback TCP/UDP and a pty.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_driver_nodelets test/rostest/driver_nodelets.test
+    test/rostest/test_driver_nodelets.cpp)
+  target_include_directories(test_driver_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_driver_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES} util)
+  add_dependencies(test_driver_nodelets ${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 endif()

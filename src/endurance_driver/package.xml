@@ -14,7 +14,19 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>boost</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>endurance_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
 
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>yaml-cpp</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

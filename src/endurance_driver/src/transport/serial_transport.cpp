@@ -110,6 +110,10 @@ void SerialTransport::open() {
     throw std::runtime_error("serial " + path_ + ": tcsetattr failed: " + std::strerror(e));
   }
   fd_ = fd;
+  if (ever_opened_) {
+    ++stats_.reconnects;
+  }
+  ever_opened_ = true;
 }
 
 void SerialTransport::close() {

@@ -12,8 +12,11 @@
 //     'v' ' ' <decimal>     value of a get        'ok'   command accepted
 //     'e' ' ' <decimal>     error code (e.g. 3 = unknown command, 10 = value out of range)
 // Registers used by the spooler: 0x32 actual motor position [encoder counts], 0x38 actual
-// motor current [0.01 A], 0xA0 event status register (bit field), 0xA4 latched fault register,
-// 0x24 desired state, 0xCA trajectory position command [counts].
+// motor current [0.01 A], 0xA0 event status register (bit field), 0xA4 latched fault register
+// (write ones to clear), 0x24 desired state (0 disabled, 11 programmed velocity, 21 position
+// via trajectory generator), 0x2F programmed velocity [0.1 counts/s], trajectory 0xC8 profile
+// type, 0xCA position [counts], 0xCB max velocity [0.1 counts/s], 0xCC/0xCD acceleration and
+// deceleration [10 counts/s^2].
 // Replies do not name the register; the parser pairs them in order with the commands sent,
 // which the caller reports with expect(). The protocol has no checksum and no time stamp.
 #pragma once
@@ -37,8 +40,16 @@ constexpr std::uint16_t kRegMotorPosition = 0x32;  // [counts]
 constexpr std::uint16_t kRegActualCurrent = 0x38;  // [0.01 A]
 constexpr std::uint16_t kRegEventStatus = 0xA0;
 constexpr std::uint16_t kRegLatchedFaults = 0xA4;
-constexpr std::uint16_t kRegTrajectoryPosition = 0xCA;  // [counts]
-constexpr double kCurrentAmpsPerUnit = 0.01;            // [A] per register unit
+constexpr std::uint16_t kRegTrajectoryPosition = 0xCA;     // [counts]
+constexpr std::uint16_t kRegProgrammedVelocity = 0x2F;     // [0.1 counts/s]
+constexpr std::uint16_t kRegProfileType = 0xC8;            // 0 = absolute trapezoidal move
+constexpr std::uint16_t kRegTrajectoryMaxVelocity = 0xCB;  // [0.1 counts/s]
+constexpr std::uint16_t kRegTrajectoryMaxAccel = 0xCC;     // [10 counts/s^2]
+constexpr std::uint16_t kRegTrajectoryMaxDecel = 0xCD;     // [10 counts/s^2]
+constexpr std::int64_t kStateDisabled = 0;                 // desired state 0x24 values
+constexpr std::int64_t kStateVelocity = 11;                // velocity loop, programmed velocity
+constexpr std::int64_t kStatePosition = 21;                // position loop, trajectory generator
+constexpr double kCurrentAmpsPerUnit = 0.01;               // [A] per register unit
 
 struct Command {
   enum class Type { kGet, kSet, kTrajectory };

@@ -10,8 +10,9 @@
 //   "Sensor Data (0x80)"   - 0x04 Scaled Accelerometer Vector (3 x float32, [g]),
 //                            0x05 Scaled Gyro Vector (3 x float32, [rad/s]),
 //                            0x06 Scaled Magnetometer Vector (3 x float32, [Gauss]),
-//                            0x0A Quaternion (4 x float32, q0 = w first, rotation from the
-//                                 instrument frame to the local NED frame),
+//                            0x0A Quaternion (4 x float32, q0 = w first): attitude of the
+//                                 sensor frame (x forward, y right, z down) in local NED,
+//                                 i.e. v_ned = q * v_sensor * conj(q),
 //                            0x0E Internal Timestamp (uint32 ticks, 62 500 ticks per second),
 //                            0x12 GPS Correlation Timestamp (float64 GPS time of week [s],
 //                                 uint16 GPS week, uint16 valid flags).
@@ -66,7 +67,7 @@ struct AhrsSample {
   bool has_mag = false;
   std::array<double, 3> mag{};  ///< [T], instrument frame (converted from Gauss)
   bool has_quaternion = false;
-  std::array<double, 4> quaternion{1.0, 0.0, 0.0, 0.0};  ///< w, x, y, z; instrument->NED
+  std::array<double, 4> quaternion{1.0, 0.0, 0.0, 0.0};  ///< w, x, y, z; sensor in NED
   bool has_internal_time = false;
   std::uint32_t internal_ticks = 0;
   double internal_time = 0.0;  ///< [s] since instrument power-up (ticks / 62500)

@@ -82,6 +82,7 @@ class SerialTransport : public Transport {
   std::string parity_;
   std::string flow_;
   int stop_bits_;
+  bool ever_opened_ = false;
   int fd_ = -1;
 };
 

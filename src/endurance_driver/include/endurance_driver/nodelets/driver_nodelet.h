@@ -1,0 +1,100 @@
+// Common skeleton of every device nodelet: a transport chosen by the `uri` parameter, a worker
+// thread (atomic stop flag, joined in the destructor) that reads bytes, publishes them raw
+// (endurance_msgs/RawData) and hands them to the protocol parser of the derived class, an
+// outgoing queue written by the same thread, and diagnostic_updater status (rate against the
+// expected rate, age of the last good frame, parser and transport counters).
+//
+// Parameters (private):
+//   uri             (string, required)  device address, see transport.h
+//   device_name     (string, nodelet name)  used in RawData.device and diagnostics
+//   frame_id        (string, per device)    header.frame_id of the parsed output
+//   latency         (double, 0 [s], >= 0)   stamp = arrival time - latency (no instrument time)
+//   use_instrument_time (bool, false)       stamp with the instrument's time when it has one
+//   expected_rate   (double, per device [Hz], > 0)  for the frequency diagnostic
+//   max_age         (double, 3/expected_rate [s])   last good frame older -> ERROR
+//   read_timeout    (double, 0.02 [s])      worker poll period
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/update_functions.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "endurance_driver/protocol/parser_stats.h"
+#include "endurance_driver/transport/transport.h"
+
+namespace endurance_driver {
+
+class DriverNodelet : public nodelet::Nodelet {
+ public:
+  ~DriverNodelet() override;
+
+ protected:
+  /// Protocol name as in RawData.protocol.
+  virtual std::string protocol() const = 0;
+  /// Default values of the per-device parameters.
+  virtual std::string defaultFrameId() const = 0;
+  virtual double defaultExpectedRate() const = 0;
+  /// Reads device parameters and advertises topics. Throws std::invalid_argument with a
+  /// message naming the parameter and its allowed range.
+  virtual void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) = 0;
+  /// Called from the worker thread with bytes just read.
+  virtual void handleBytes(const std::uint8_t* data, std::size_t n, const ros::Time& arrival) = 0;
+  virtual protocol::ParserStats parserStats() const = 0;
+  /// Called from the worker thread after each (re)connection, e.g. to start the output.
+  virtual void onConnected() {}
+  /// Called from the worker thread every loop (about read_timeout), e.g. to poll a drive.
+  virtual void onIdle(const ros::Time& /*now*/) {}
+  /// Extra diagnostics of the device.
+  virtual void addDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& /*stat*/) {}
+
+  /// Queues bytes for the device (thread-safe); they are written and published as RawData out.
+  void send(const std::string& bytes);
+  /// A good frame was decoded (for rate and age diagnostics).
+  void frameDecoded(const ros::Time& arrival);
+  /// Time of validity: the instrument time when enabled and available, else arrival - latency.
+  ros::Time validityStamp(bool has_instrument_time, double instrument_time,
+                          const ros::Time& arrival) const;
+
+  std::string device_name_;
+  std::string frame_id_;
+  double latency_ = 0.0;  // [s]
+  bool use_instrument_time_ = false;
+
+ private:
+  void onInit() final;
+  void run();
+  void publishRaw(const std::uint8_t* data, std::size_t n, std::uint8_t direction,
+                  const ros::Time& stamp);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  std::unique_ptr<transport::Transport> transport_;
+  std::thread worker_;
+  std::atomic<bool> stop_{false};
+  std::mutex out_mutex_;
+  std::deque<std::string> out_queue_;
+  ros::Publisher raw_pub_;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  std::unique_ptr<diagnostic_updater::FrequencyStatus> freq_;
+  double min_rate_ = 0.0;       // [Hz]
+  double max_rate_ = 0.0;       // [Hz]
+  double max_age_ = 1.0;        // [s]
+  double read_timeout_ = 0.02;  // [s]
+  std::string uri_;
+  std::atomic<double> last_good_{0.0};  // [s] arrival time of the last good frame
+  std::atomic<bool> connected_{false};
+};
+
+/// Reads a double parameter and checks lo <= value <= hi; throws std::invalid_argument naming
+/// the parameter and the range.
+double checkedParam(ros::NodeHandle& pnh, const std::string& name, double fallback, double lo,
+                    double hi);
+
+}  // namespace endurance_driver

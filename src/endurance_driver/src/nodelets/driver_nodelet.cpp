@@ -1,0 +1,187 @@
+#include "endurance_driver/nodelets/driver_nodelet.h"
+
+#include <endurance_msgs/RawData.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace endurance_driver {
+
+double checkedParam(ros::NodeHandle& pnh, const std::string& name, double fallback, double lo,
+                    double hi) {
+  double v = fallback;
+  pnh.param(name, v, fallback);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << "parameter ~" << name << " = " << v << " out of range [" << lo << ", " << hi << "]";
+    throw std::invalid_argument(msg.str());
+  }
+  return v;
+}
+
+DriverNodelet::~DriverNodelet() {
+  stop_ = true;
+  if (worker_.joinable()) {
+    worker_.join();
+  }
+}
+
+void DriverNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  try {
+    if (!pnh.getParam("uri", uri_)) {
+      throw std::invalid_argument(
+          "parameter ~uri is required (serial://, tcp://, udp://, file://)");
+    }
+    transport_ = transport::makeTransport(uri_);
+    // Default: the nodelet's base name ("/vehicle/dvl" -> "dvl").
+    const std::string& full = getName();
+    pnh.param<std::string>("device_name", device_name_, full.substr(full.rfind('/') + 1));
+    if (device_name_.empty() || device_name_.find('/') != std::string::npos) {
+      throw std::invalid_argument("parameter ~device_name = '" + device_name_ +
+                                  "' must be a non-empty name without '/'");
+    }
+    pnh.param<std::string>("frame_id", frame_id_, defaultFrameId());
+    latency_ = checkedParam(pnh, "latency", 0.0, 0.0, 10.0);
+    pnh.param("use_instrument_time", use_instrument_time_, false);
+    const double rate = checkedParam(pnh, "expected_rate", defaultExpectedRate(), 1e-3, 1e4);
+    max_age_ = checkedParam(pnh, "max_age", 3.0 / rate, 1e-3, 3600.0);
+    read_timeout_ = checkedParam(pnh, "read_timeout", 0.02, 1e-3, 1.0);
+    min_rate_ = rate * 0.8;
+    max_rate_ = rate * 1.2;
+    configure(nh, pnh);
+  } catch (const std::exception& e) {
+    NODELET_FATAL("%s: %s", getName().c_str(), e.what());
+    throw;
+  }
+  raw_pub_ = nh.advertise<endurance_msgs::RawData>("raw/" + device_name_, 100);
+  updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+  updater_->setHardwareID(device_name_ + " " + uri_);
+  freq_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&min_rate_, &max_rate_, 0.0, 10),
+      device_name_ + " frame rate");
+  updater_->add(*freq_);
+  updater_->add(device_name_ + " link", this, &DriverNodelet::diagnose);
+  worker_ = std::thread(&DriverNodelet::run, this);
+}
+
+void DriverNodelet::send(const std::string& bytes) {
+  std::lock_guard<std::mutex> lock(out_mutex_);
+  out_queue_.push_back(bytes);
+  while (out_queue_.size() > 256) {
+    out_queue_.pop_front();  // a dead link must not grow memory without bound
+  }
+}
+
+void DriverNodelet::frameDecoded(const ros::Time& arrival) {
+  freq_->tick();
+  last_good_ = arrival.toSec();
+}
+
+ros::Time DriverNodelet::validityStamp(bool has_instrument_time, double instrument_time,
+                                       const ros::Time& arrival) const {
+  if (use_instrument_time_ && has_instrument_time && instrument_time > 0.0) {
+    return ros::Time(instrument_time);
+  }
+  const double t = arrival.toSec() - latency_;
+  return t > 0.0 ? ros::Time(t) : arrival;
+}
+
+void DriverNodelet::publishRaw(const std::uint8_t* data, std::size_t n, std::uint8_t direction,
+                               const ros::Time& stamp) {
+  endurance_msgs::RawData msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame_id_;
+  msg.device = device_name_;
+  msg.protocol = protocol();
+  msg.direction = direction;
+  msg.data.assign(data, data + n);
+  raw_pub_.publish(msg);
+}
+
+void DriverNodelet::run() {
+  std::vector<std::uint8_t> buf(4096);
+  bool was_connected = false;
+  bool open_called = false;
+  ros::WallTime next_open;
+  const auto timeout = std::chrono::milliseconds(static_cast<int>(read_timeout_ * 1000.0));
+  while (!stop_ && ros::ok()) {
+    if (!open_called || (!transport_->isOpen() && ros::WallTime::now() >= next_open &&
+                         uri_.rfind("tcp://", 0) != 0)) {
+      open_called = true;
+      try {
+        transport_->open();
+      } catch (const std::exception& e) {
+        NODELET_WARN_THROTTLE(10.0, "%s: %s (retrying)", device_name_.c_str(), e.what());
+        next_open = ros::WallTime::now() + ros::WallDuration(1.0);
+      }
+    }
+    const auto r = transport_->read(buf.data(), buf.size(), timeout);
+    const ros::Time now = ros::Time::now();
+    connected_ = transport_->isOpen();
+    if (connected_ && !was_connected) {
+      NODELET_INFO("%s: connected to %s", device_name_.c_str(), uri_.c_str());
+      onConnected();
+    } else if (!connected_ && was_connected) {
+      NODELET_WARN("%s: lost %s", device_name_.c_str(), uri_.c_str());
+    }
+    was_connected = connected_;
+    if (r.status == transport::Transport::Status::kData) {
+      publishRaw(buf.data(), r.bytes, endurance_msgs::RawData::DIRECTION_IN, now);
+      handleBytes(buf.data(), r.bytes, now);
+    } else if (r.status == transport::Transport::Status::kEndOfFile) {
+      NODELET_INFO_ONCE("%s: end of replay %s", device_name_.c_str(), uri_.c_str());
+      ros::WallDuration(read_timeout_).sleep();
+    } else if (r.status == transport::Transport::Status::kDisconnected && !connected_) {
+      ros::WallDuration(read_timeout_).sleep();
+    }
+    onIdle(now);
+    std::deque<std::string> out;
+    {
+      std::lock_guard<std::mutex> lock(out_mutex_);
+      out.swap(out_queue_);
+    }
+    for (const std::string& s : out) {
+      const auto* p = reinterpret_cast<const std::uint8_t*>(s.data());
+      if (transport_->write(p, s.size())) {
+        publishRaw(p, s.size(), endurance_msgs::RawData::DIRECTION_OUT, ros::Time::now());
+      }
+    }
+    updater_->update();
+  }
+  transport_->close();
+}
+
+void DriverNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const protocol::ParserStats p = parserStats();
+  const transport::TransportStats& t = transport_->stats();
+  const double last = last_good_;
+  const double age = last > 0.0 ? ros::Time::now().toSec() - last : -1.0;
+  if (!connected_) {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "not connected to %s", uri_.c_str());
+  } else if (last <= 0.0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "connected, no good frame yet");
+  } else if (age > max_age_) {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "last good frame %.1f s ago", age);
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "receiving");
+  }
+  stat.add("uri", uri_);
+  stat.add("protocol", protocol());
+  stat.add("last good frame age [s]", age);
+  stat.add("frames parsed", p.frames_ok);
+  stat.add("checksum failures", p.checksum_failures);
+  stat.add("resyncs", p.resyncs);
+  stat.add("bytes discarded", p.bytes_discarded);
+  stat.add("truncated frames", p.truncated);
+  stat.add("malformed frames", p.malformed);
+  stat.add("bytes in", t.bytes_in);
+  stat.add("bytes out", t.bytes_out);
+  stat.add("reconnects", t.reconnects);
+  stat.add("disconnects", t.disconnects);
+  stat.add("open failures", t.open_failures);
+  addDiagnostics(stat);
+}
+
+}  // namespace endurance_driver

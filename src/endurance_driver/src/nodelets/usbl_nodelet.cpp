@@ -1,0 +1,97 @@
+// USBL (Kongsberg $PSIMSSB) -> endurance_msgs/UsblFix on usbl/fix, position in usbl_link (FLU)
+// for Cartesian heading-up sentences. Covariance from the horizontal error model
+// sigma = a + b * range (seed paper: 0.9 m + 0.019 x range) and a large vertical sigma.
+#include <endurance_msgs/UsblFix.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "endurance_driver/nodelets/driver_nodelet.h"
+#include "endurance_driver/protocol/psimssb.h"
+
+namespace endurance_driver {
+
+class UsblNodelet : public DriverNodelet {
+ protected:
+  std::string protocol() const override { return "psimssb"; }
+  std::string defaultFrameId() const override { return "usbl_link"; }
+  double defaultExpectedRate() const override { return 0.3; }
+
+  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+    sigma_a_ = checkedParam(pnh, "horizontal_sigma_base", 0.9, 0.0, 100.0);
+    sigma_b_ = checkedParam(pnh, "horizontal_sigma_per_range", 0.019, 0.0, 1.0);
+    sigma_z_ = checkedParam(pnh, "vertical_sigma", 10.0, 0.0, 1000.0);
+    pub_ = nh.advertise<endurance_msgs::UsblFix>("usbl/fix", 10);
+  }
+
+  void handleBytes(const std::uint8_t* data, std::size_t n, const ros::Time& arrival) override {
+    std::vector<protocol::psimssb::UsblFix> out;
+    parser_.feed(data, n, out);
+    for (const auto& f : out) {
+      publish(f, arrival);
+      frameDecoded(arrival);
+    }
+  }
+
+  protocol::ParserStats parserStats() const override { return parser_.stats(); }
+
+ private:
+  void publish(const protocol::psimssb::UsblFix& f, const ros::Time& arrival) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    endurance_msgs::UsblFix msg;
+    bool has_time = false;
+    double t = 0.0;
+    if (f.has_time) {
+      // Time of day only: take the day that puts it closest to the arrival time.
+      const double day = std::floor(arrival.toSec() / 86400.0) * 86400.0;
+      t = day + f.utc_time_of_day;
+      if (t - arrival.toSec() > 43200.0) {
+        t -= 86400.0;
+      } else if (arrival.toSec() - t > 43200.0) {
+        t += 86400.0;
+      }
+      has_time = t > 0.0;
+      msg.instrument_time = has_time ? ros::Time(t) : ros::Time();
+    }
+    msg.header.stamp = validityStamp(has_time, t, arrival);
+    msg.header.frame_id = frame_id_;
+    msg.arrival_time = arrival;
+    msg.transponder_id = f.transponder;
+    msg.status =
+        f.status_ok ? endurance_msgs::UsblFix::STATUS_OK : endurance_msgs::UsblFix::STATUS_INVALID;
+    msg.error_code = f.error_code;
+    msg.orientation = f.orientation == 'H'   ? endurance_msgs::UsblFix::ORIENTATION_HEADING_UP
+                      : f.orientation == 'N' ? endurance_msgs::UsblFix::ORIENTATION_NORTH_UP
+                                             : endurance_msgs::UsblFix::ORIENTATION_EAST_UP;
+    msg.filter = std::string(1, f.filter);
+    msg.expected_accuracy = f.expected_accuracy;
+    msg.position_covariance.fill(0.0);
+    if (f.coord_system == 'C' && f.orientation == 'H') {
+      f.toFlu(&msg.position.x, &msg.position.y, &msg.position.z);
+      msg.range = std::sqrt(f.x * f.x + f.y * f.y + f.depth * f.depth);
+      const double sh = sigma_a_ + sigma_b_ * msg.range;
+      msg.position_covariance[0] = msg.position_covariance[4] = sh * sh;
+      msg.position_covariance[8] = sigma_z_ * sigma_z_;
+    } else {
+      NODELET_WARN_ONCE(
+          "%s: $PSIMSSB in coordinate system %c / orientation %c is not "
+          "converted to %s; configure Cartesian heading-up output",
+          device_name_.c_str(), f.coord_system, f.orientation, frame_id_.c_str());
+      msg.position.x = msg.position.y = msg.position.z = kNaN;
+      msg.range = kNaN;
+      msg.position_covariance[0] = -1.0;
+    }
+    pub_.publish(msg);
+  }
+
+  protocol::psimssb::PsimssbParser parser_;
+  ros::Publisher pub_;
+  double sigma_a_ = 0.9;    // [m]
+  double sigma_b_ = 0.019;  // [m/m]
+  double sigma_z_ = 10.0;   // [m]
+};
+
+}  // namespace endurance_driver
+
+PLUGINLIB_EXPORT_CLASS(endurance_driver::UsblNodelet, nodelet::Nodelet)

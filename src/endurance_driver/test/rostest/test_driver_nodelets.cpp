@@ -1,0 +1,330 @@
+// rostest: device nodelets against emulated devices on loopback TCP/UDP and a pty. Checks the
+// decoded values, the raw bytes both ways, /diagnostics counters, and that the TCP driver
+// reconnects after the device cuts the link without losing a frame sent after it.
+#include <arpa/inet.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <endurance_msgs/RawData.h>
+#include <endurance_msgs/SpoolerCommand.h>
+#include <endurance_msgs/SpoolerState.h>
+#include <endurance_msgs/UsblFix.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <nodelet/NodeletLoad.h>
+#include <poll.h>
+#include <pty.h>
+#include <ros/ros.h>
+#include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/Range.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "endurance_driver/protocol/ascii_util.h"
+#include "endurance_driver/protocol/copley.h"
+#include "endurance_driver/protocol/paroscientific.h"
+
+namespace {
+
+constexpr double kGuard = 30.0;  // [s] hang guard of every wait (not a timing assertion)
+
+template <typename Pred>
+bool waitFor(Pred pred) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(kGuard);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    if (pred()) {
+      return true;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  return pred();
+}
+
+class TcpDevice {
+ public:
+  explicit TcpDevice(int port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    const int one = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
+    EXPECT_EQ(::listen(fd_, 2), 0);
+  }
+  ~TcpDevice() {
+    hangUp();
+    ::close(fd_);
+  }
+  bool accept() {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(kGuard * 1000)) <= 0) {
+      return false;
+    }
+    client_ = ::accept(fd_, nullptr, nullptr);
+    return client_ >= 0;
+  }
+  void send(const std::string& s) { ::send(client_, s.data(), s.size(), MSG_NOSIGNAL); }
+  /// Reads one line ended by `term`; empty on guard expiry.
+  std::string readLine(char term) {
+    std::string line;
+    char c = 0;
+    while (true) {
+      pollfd p{client_, POLLIN, 0};
+      if (::poll(&p, 1, static_cast<int>(kGuard * 1000)) <= 0 || ::recv(client_, &c, 1, 0) != 1) {
+        return std::string();
+      }
+      if (c == term) {
+        return line;
+      }
+      line.push_back(c);
+    }
+  }
+  void hangUp() {
+    if (client_ >= 0) {
+      ::close(client_);
+      client_ = -1;
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  int client_ = -1;
+};
+
+class Diagnostics {
+ public:
+  explicit Diagnostics(ros::NodeHandle& nh)
+      : sub_(nh.subscribe("/diagnostics", 100, &Diagnostics::cb, this)) {}
+  /// Value of `key` in the status whose name contains `name`, "" if not seen yet.
+  std::string value(const std::string& name, const std::string& key) {
+    std::lock_guard<std::mutex> lock(m_);
+    for (const auto& s : last_) {
+      if (s.first.find(name) != std::string::npos) {
+        for (const auto& kv : s.second.values) {
+          if (kv.key == key) {
+            return kv.value;
+          }
+        }
+      }
+    }
+    return "";
+  }
+
+ private:
+  void cb(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(m_);
+    for (const auto& s : msg->status) {
+      last_[s.name] = s;
+    }
+  }
+  std::mutex m_;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> last_;
+  ros::Subscriber sub_;
+};
+
+template <typename M>
+class Collector {
+ public:
+  Collector(ros::NodeHandle& nh, const std::string& topic)
+      : sub_(nh.subscribe(topic, 100, &Collector::cb, this)) {}
+  std::vector<M> get() {
+    std::lock_guard<std::mutex> lock(m_);
+    return msgs_;
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(m_);
+    return msgs_.size();
+  }
+
+ private:
+  void cb(const typename M::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(m_);
+    msgs_.push_back(*msg);
+  }
+  std::mutex m_;
+  std::vector<M> msgs_;
+  ros::Subscriber sub_;
+};
+
+TEST(DriverNodelets, DepthOverTcpReconnectsAndLosesNothingAfter) {
+  ros::NodeHandle nh;
+  Collector<sensor_msgs::FluidPressure> pressure(nh, "depth/fwd/pressure");
+  Collector<geometry_msgs::PoseWithCovarianceStamped> depth(nh, "depth/fwd/depth");
+  Collector<endurance_msgs::RawData> raw(nh, "raw/depth_fwd");
+  Diagnostics diag(nh);
+  TcpDevice dev(45871);
+  ASSERT_TRUE(dev.accept());
+  // On connection the driver starts continuous output: "*0100P4\r\n".
+  EXPECT_EQ(dev.readLine('\n'), "*0100P4\r");
+  ros::WallDuration(0.5).sleep();  // let the subscribers connect
+  auto line = [](int i) {
+    endurance_driver::protocol::paro::PressureSample s;
+    s.source = 1;
+    s.unit = endurance_driver::protocol::paro::Unit::kKpa;
+    s.pressure = 101325.0 + 1000.0 * i;
+    return endurance_driver::protocol::paro::encodeReply(s, 4, i % 2 == 0);
+  };
+  for (int i = 0; i < 5; ++i) {
+    dev.send(line(i));
+  }
+  ASSERT_TRUE(waitFor([&] { return pressure.size() >= 5; }));
+  dev.hangUp();  // the device cuts the link mid-stream
+  ASSERT_TRUE(dev.accept());
+  EXPECT_EQ(dev.readLine('\n'), "*0100P4\r");  // output restarted after the reconnection
+  for (int i = 5; i < 10; ++i) {
+    dev.send(line(i));
+  }
+  ASSERT_TRUE(waitFor([&] { return pressure.size() >= 10 && depth.size() >= 10; }));
+  const auto p = pressure.get();
+  ASSERT_EQ(p.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(p[i].fluid_pressure, 101325.0 + 1000.0 * i, 1e-6) << i;
+    EXPECT_EQ(p[i].header.frame_id, "depth_fwd_link");
+  }
+  const auto d = depth.get();
+  EXPECT_NEAR(d[9].pose.pose.position.z, -9000.0 / (1000.0 * 9.81), 1e-9);
+  ASSERT_TRUE(waitFor([&] { return diag.value("depth_fwd link", "reconnects") == "1"; }));
+  EXPECT_EQ(diag.value("depth_fwd link", "frames parsed"), "10");
+  EXPECT_NE(diag.value("depth_fwd link", "disconnects"), "0");
+  bool saw_out = false;
+  bool saw_in = false;
+  for (const auto& r : raw.get()) {
+    saw_out |= r.direction == endurance_msgs::RawData::DIRECTION_OUT &&
+               std::string(r.data.begin(), r.data.end()) == "*0100P4\r\n";
+    saw_in |= r.direction == endurance_msgs::RawData::DIRECTION_IN && r.protocol == "paro";
+  }
+  EXPECT_TRUE(saw_out);
+  EXPECT_TRUE(saw_in);
+}
+
+TEST(DriverNodelets, UsblOverUdpRejectsBadChecksum) {
+  ros::NodeHandle nh;
+  Collector<endurance_msgs::UsblFix> fixes(nh, "usbl/fix");
+  Diagnostics diag(nh);
+  ros::WallDuration(0.5).sleep();
+  const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(45872);
+  const std::string body = "PSIMSSB,120000.00,B42,A,,C,H,M,-3.000,40.000,8.000,2.000,N,,";
+  const std::string good =
+      "$" + body + "*" +
+      endurance_driver::protocol::hexByte(endurance_driver::protocol::nmeaChecksum(body)) + "\r\n";
+  const std::string bad = "$PSIMSSB,085405.61,B42,A,,C,H,M,134.5,114.5,120.0,,,,*20\r\n";
+  for (const std::string& m : {bad, good}) {
+    ::sendto(s, m.data(), m.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a));
+  }
+  ::close(s);
+  ASSERT_TRUE(waitFor([&] { return fixes.size() >= 1; }));
+  const auto f = fixes.get().front();
+  EXPECT_EQ(f.transponder_id, "B42");
+  EXPECT_DOUBLE_EQ(f.position.x, 40.0);
+  EXPECT_DOUBLE_EQ(f.position.y, 3.0);
+  EXPECT_DOUBLE_EQ(f.position.z, -8.0);
+  EXPECT_NEAR(f.range, std::sqrt(9.0 + 1600.0 + 64.0), 1e-9);
+  const double sigma = 0.9 + 0.019 * f.range;
+  EXPECT_NEAR(f.position_covariance[0], sigma * sigma, 1e-9);
+  ASSERT_TRUE(waitFor([&] { return diag.value("usbl link", "checksum failures") == "1"; }));
+}
+
+TEST(DriverNodelets, AltimeterOverPty) {
+  ros::NodeHandle nh;
+  int master = -1;
+  int slave = -1;
+  char name[256] = {};
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  ros::param::set("/altimeter/uri", std::string("serial://") + name + "?baud=9600");
+  Collector<sensor_msgs::Range> ranges(nh, "sonde/altimeter");
+  nodelet::NodeletLoad load;
+  load.request.name = "/altimeter";
+  load.request.type = "endurance_driver/altimeter";
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", ros::Duration(kGuard)));
+  ASSERT_TRUE(ros::service::call("/manager/load_nodelet", load));
+  ASSERT_TRUE(load.response.success);
+  ros::WallDuration(1.0).sleep();  // subscriber connection
+  const std::string lines = "012.345m\r\n000.000m\r\n";
+  ASSERT_EQ(::write(master, lines.data(), lines.size()), static_cast<ssize_t>(lines.size()));
+  ASSERT_TRUE(waitFor([&] { return ranges.size() >= 2; }));
+  const auto r = ranges.get();
+  EXPECT_NEAR(r[0].range, 12.345, 1e-4);
+  EXPECT_TRUE(std::isinf(r[1].range));
+  EXPECT_EQ(r[0].radiation_type, sensor_msgs::Range::ULTRASOUND);
+  ::close(slave);
+  ::close(master);
+}
+
+TEST(DriverNodelets, SpoolerPollsTheDriveAndTranslatesCommands) {
+  namespace copley = endurance_driver::protocol::copley;
+  ros::NodeHandle nh;
+  Collector<endurance_msgs::SpoolerState> states(nh, "spooler/state");
+  ros::Publisher cmd_pub = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 1, true);
+  TcpDevice dev(45873);
+  ASSERT_TRUE(dev.accept());
+  std::vector<std::string> received;
+  bool sent_command = false;
+  bool saw_target = false;
+  bool saw_start = false;
+  std::size_t states_at_start = 0;
+  // Emulate the drive until the move has been commanded and a state was published.
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(kGuard);
+  while (ros::WallTime::now() < end &&
+         !(saw_target && saw_start && states.size() > states_at_start + 1)) {
+    const std::string line = dev.readLine('\r');
+    if (line.empty()) {
+      break;
+    }
+    const auto c = copley::CopleyParser::parseCommand(line);
+    ASSERT_TRUE(c.has_value()) << line;
+    copley::Reply r;
+    r.type = copley::Reply::Type::kOk;
+    if (c->type == copley::Command::Type::kGet) {
+      r.type = copley::Reply::Type::kValue;
+      r.value = c->reg == copley::kRegMotorPosition   ? 12345
+                : c->reg == copley::kRegActualCurrent ? 150
+                                                      : 0;
+    }
+    saw_target |= c->type == copley::Command::Type::kSet &&
+                  c->reg == copley::kRegTrajectoryPosition && c->value == 200000;
+    if (!saw_start && c->type == copley::Command::Type::kTrajectory && c->value == 1) {
+      saw_start = true;
+      states_at_start = states.size();
+    }
+    dev.send(copley::encodeReply(r));
+    if (!sent_command && states.size() >= 1) {
+      endurance_msgs::SpoolerCommand cmd;
+      cmd.command = endurance_msgs::SpoolerCommand::POSITION;
+      cmd.payout = 2.0;
+      cmd_pub.publish(cmd);
+      sent_command = true;
+    }
+  }
+  EXPECT_TRUE(saw_target);
+  EXPECT_TRUE(saw_start);
+  ASSERT_GE(states.size(), 1u);
+  const auto s = states.get().back();
+  EXPECT_EQ(s.encoder_counts, 12345);
+  EXPECT_NEAR(s.payout, 0.12345, 1e-9);
+  EXPECT_NEAR(s.motor_current, 1.5, 1e-9);
+  EXPECT_EQ(s.fault_register, 0u);
+  EXPECT_EQ(s.mode, endurance_msgs::SpoolerState::MODE_POSITION);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_driver_nodelets");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  return rc;
+}
