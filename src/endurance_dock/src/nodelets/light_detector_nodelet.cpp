@@ -1,0 +1,155 @@
+// Light detector nodelet: upward camera image (+ camera_info) in through image_transport,
+// endurance_msgs/LightTarget out, and a debug image (candidates red, target blue) published only
+// while someone subscribes. A thin wrapper over CandidateExtractor and LightTracker.
+
+#include <cv_bridge/cv_bridge.h>
+#include <endurance_msgs/LightTarget.h>
+#include <image_transport/image_transport.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "endurance_dock/camera_model.h"
+#include "endurance_dock/candidate_extractor.h"
+#include "endurance_dock/light_tracker.h"
+
+namespace endurance_dock {
+
+class LightDetectorNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    ExtractorParams ep;
+    pnh.param("threshold", ep.threshold, ep.threshold);
+    pnh.param("adaptive_offset", ep.adaptive_offset, ep.adaptive_offset);
+    pnh.param("min_area", ep.min_area, ep.min_area);
+    pnh.param("max_area", ep.max_area, ep.max_area);
+    pnh.param("min_roundness", ep.min_roundness, ep.min_roundness);
+    pnh.param("min_contrast", ep.min_contrast, ep.min_contrast);
+    pnh.param("max_candidates", ep.max_candidates, ep.max_candidates);
+    TrackerParams tp;
+    pnh.param("history_span", tp.history_span, tp.history_span);
+    pnh.param("history_capacity", tp.history_capacity, tp.history_capacity);
+    pnh.param("match_gate", tp.match_gate, tp.match_gate);
+    pnh.param("max_size_ratio", tp.max_size_ratio, tp.max_size_ratio);
+    pnh.param("min_run", tp.min_run, tp.min_run);
+    pnh.param("score_threshold", tp.score_threshold, tp.score_threshold);
+    pnh.param("max_tracks", tp.max_tracks, tp.max_tracks);
+    try {
+      extractor_ = std::make_unique<CandidateExtractor>(ep);
+      tracker_ = std::make_unique<LightTracker>(tp);
+    } catch (const std::invalid_argument& e) {
+      NODELET_FATAL("light_detector: bad parameter: %s; the detector stays inactive", e.what());
+      return;
+    }
+    it_ = std::make_unique<image_transport::ImageTransport>(nh);
+    target_pub_ = nh.advertise<endurance_msgs::LightTarget>("light_target", 10);
+    debug_pub_ = it_->advertise("light_debug", 1);
+    sub_ = it_->subscribeCamera("image_raw", 2, &LightDetectorNodelet::onImage, this);
+  }
+
+  void updateCamera(const sensor_msgs::CameraInfo& info) {
+    if (have_info_ && info.K == last_info_.K && info.D == last_info_.D &&
+        info.width == last_info_.width && info.height == last_info_.height) {
+      return;
+    }
+    CameraIntrinsics k;
+    k.width = static_cast<int>(info.width);
+    k.height = static_cast<int>(info.height);
+    k.fx = info.K[0];
+    k.fy = info.K[4];
+    k.cx = info.K[2];
+    k.cy = info.K[5];
+    for (std::size_t i = 0; i < info.D.size() && i < k.distortion.size(); ++i) {
+      k.distortion[i] = info.D[i];
+    }
+    const std::string error = CameraModel::validate(k);
+    if (!error.empty()) {
+      NODELET_ERROR_THROTTLE(5.0,
+                             "light_detector: camera_info rejected (%s); keeping the "
+                             "previous camera model",
+                             error.c_str());
+      return;
+    }
+    extractor_->setCamera(CameraModel(k));
+    last_info_ = info;
+    have_info_ = true;
+  }
+
+  void onImage(const sensor_msgs::ImageConstPtr& image,
+               const sensor_msgs::CameraInfoConstPtr& info) {
+    updateCamera(*info);
+    cv_bridge::CvImageConstPtr gray;
+    try {
+      gray = cv_bridge::toCvShare(image, sensor_msgs::image_encodings::MONO8);
+    } catch (const cv_bridge::Exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "light_detector: cannot convert '%s' image: %s",
+                             image->encoding.c_str(), e.what());
+      return;
+    }
+    if (!extractor_->extract(gray->image, &candidates_)) {
+      NODELET_WARN_THROTTLE(5.0, "light_detector: image rejected (too many bright runs)");
+    }
+    const Target t = tracker_->update(candidates_, image->header.stamp.toSec());
+
+    endurance_msgs::LightTarget msg;
+    msg.header = image->header;
+    msg.found = t.found;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    msg.u = t.found ? t.u : nan;
+    msg.v = t.found ? t.v : nan;
+    msg.radius = t.found ? t.radius : nan;
+    msg.theta_x = t.found ? t.theta_x : nan;
+    msg.theta_y = t.found ? t.theta_y : nan;
+    msg.score = t.score;
+    msg.threshold = tracker_->params().score_threshold;
+    msg.track_id = t.track_id;
+    msg.num_candidates = static_cast<uint32_t>(candidates_.size());
+    msg.num_tracks = static_cast<uint32_t>(tracker_->numTracks());
+    target_pub_.publish(msg);
+
+    if (debug_pub_.getNumSubscribers() == 0) {
+      return;  // drawing is the costly part: only on demand
+    }
+    cv_bridge::CvImage debug;
+    debug.header = image->header;
+    debug.encoding = sensor_msgs::image_encodings::BGR8;
+    cv::cvtColor(gray->image, debug.image, cv::COLOR_GRAY2BGR);
+    for (const Candidate& c : candidates_) {
+      cv::circle(debug.image, cv::Point(cvRound(c.u), cvRound(c.v)), cvRound(c.radius) + 2,
+                 cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+    }
+    if (t.found) {
+      cv::circle(debug.image, cv::Point(cvRound(t.u), cvRound(t.v)), cvRound(t.radius) + 6,
+                 cv::Scalar(255, 0, 0), 2, cv::LINE_AA);
+    }
+    debug_pub_.publish(debug.toImageMsg());
+  }
+
+  std::unique_ptr<CandidateExtractor> extractor_;
+  std::unique_ptr<LightTracker> tracker_;
+  std::unique_ptr<image_transport::ImageTransport> it_;
+  image_transport::CameraSubscriber sub_;
+  image_transport::Publisher debug_pub_;
+  ros::Publisher target_pub_;
+  std::vector<Candidate> candidates_;
+  sensor_msgs::CameraInfo last_info_;
+  bool have_info_ = false;
+};
+
+}  // namespace endurance_dock
+
+PLUGINLIB_EXPORT_CLASS(endurance_dock::LightDetectorNodelet, nodelet::Nodelet)
