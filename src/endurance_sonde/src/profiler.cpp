@@ -464,11 +464,9 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
       const bool stable = vehicle_.valid && vehicle_.ice_picked &&
                           (t - vehicle_.stamp) <= config_.vehicle_timeout &&
                           std::fabs(vehicle_.depth_rate) <= config_.ice_pick_max_depth_rate;
-      if (!spooler.valid || spooler.fault) {
-        finish(Outcome::ABORTED_FAULT, "spooler not ready: cast not started");
-        return cmd;
-      }
-      if (stable) {
+      // A winch that is not ready yet keeps the cast waiting (up to ice_pick_timeout).
+      const bool winch_ready = spooler.valid && !spooler.fault;
+      if (stable && winch_ready) {
         if (stable_since_ < 0.0) stable_since_ = t;
       } else {
         stable_since_ = -1.0;
@@ -479,7 +477,9 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
         tracker_.reset(spooler.payout);
         result_.start_depth = est.sonde_depth;
       } else if (t - start_stamp_ > config_.ice_pick_timeout) {
-        finish(Outcome::ABORTED_FAULT, "ice-pick not confirmed stable within ice_pick_timeout");
+        finish(Outcome::ABORTED_FAULT,
+               winch_ready ? "ice-pick not confirmed stable within ice_pick_timeout"
+                           : "spooler not ready (stale or faulted) within ice_pick_timeout");
       }
       return cmd;
     }

@@ -290,8 +290,15 @@ void ProfilerRos::setPriorLocked(const ros::Time& now) {
 SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
   SpoolerInput s = spooler_;
   s.stamp = now.toSec();
-  if (spooler_received_.isZero() || (now - spooler_received_).toSec() > spooler_timeout_)
+  if (spooler_received_.isZero() || (now - spooler_received_).toSec() > spooler_timeout_) {
     s.valid = false;  // stale: the profiler stops and holds
+    ROS_WARN_STREAM_THROTTLE(
+        5.0, name_ << ": spooler state stale ("
+                   << (spooler_received_.isZero()
+                           ? std::string("never received")
+                           : std::to_string((now - spooler_received_).toSec()) + " s old")
+                   << ")");
+  }
   if (have_odom_ && (now - odom_received_).toSec() > odom_timeout_) {
     VehicleInput stale;
     stale.stamp = odom_received_.toSec();

@@ -385,3 +385,19 @@ TEST(Profiler, ManualMovesUnderTheSameLimits) {
 }
 
 }  // namespace endurance_sonde
+
+namespace endurance_sonde {
+TEST(Profiler, WinchNotReadyWaitsThenAbortsNamingIt) {
+  SimpleCast sim;
+  sim.config.ice_pick_timeout = 5.0;
+  sim.rebuild();
+  sim.spooler_fault = true;
+  ASSERT_TRUE(sim.start());
+  sim.run(2.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);  // still waiting, nothing moved
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+  sim.run(10.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_NE(sim.profiler->result().message.find("spooler"), std::string::npos);
+}
+}  // namespace endurance_sonde

@@ -1,0 +1,13 @@
+<launch>
+  <!-- Sonde profiler nodelet. Topics are relative: push a namespace from the including file. -->
+  <arg name="manager" default="sonde_manager" doc="nodelet manager to load into"/>
+  <arg name="start_manager" default="true" doc="start a manager of that name here"/>
+  <arg name="config" default="$(find endurance_sonde)/config/profiler.yaml"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)"
+        args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="profiler" output="screen"
+        args="load endurance_sonde/ProfilerNodelet $(arg manager)">
+    <rosparam command="load" file="$(arg config)"/>
+  </node>
+</launch>
