@@ -16,7 +16,8 @@ catkin_package(
   DEPENDS EIGEN3 YAML_CPP
 )
 
-include_directories(include ${EIGEN3_INCLUDE_DIR})
+include_directories(include)
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: thrust allocation, controller, vehicle model loader.
