@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- ENDURANCE hovering AUV. Plain URDF (xacro is not packaged on the target system).
-     base_link: FLU at the centre of the hull cylinder. The hull is 1.8 m in diameter so it rises
+     base_link: FLU at the centre of the hull cylinder (mass properties live in config/vehicle.yaml;
+     KDL does not accept an inertia on the root link). The hull is 1.8 m in diameter so it rises
      through the 2 m melt hole with ~10 cm radial clearance. Sensor mountings are the ones the
      drivers and the navigation filter use (lever arms come from tf). -->
 <robot name="endurance">
@@ -16,10 +17,6 @@
     <collision>
       <geometry><cylinder radius="0.9" length="1.6"/></geometry>
     </collision>
-    <inertial>
-      <mass value="1300.0"/>
-      <inertia ixx="420.0" ixy="0" ixz="0" iyy="420.0" iyz="0" izz="530.0"/>
-    </inertial>
   </link>
 
   <!-- Bow marker so heading is visible in rviz. -->
