@@ -51,6 +51,7 @@ add_library(${PROJECT_NAME}_core
 add_library(${PROJECT_NAME}_ros
   src/ros/replay.cpp
   src/ros/ros_interface.cpp
+  src/ros/synthetic_bag.cpp
 )
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
@@ -81,7 +82,10 @@ endif()
 # Core-level Monte-Carlo of the navigation figures (plain executable, prints BENCH lines).
 add_executable(bench_nav_monte_carlo bench/bench_nav_monte_carlo.cpp)
 target_link_libraries(bench_nav_monte_carlo ${PROJECT_NAME}_core)
-install(TARGETS bench_nav_monte_carlo RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+add_executable(bench_nav_replay bench/bench_nav_replay.cpp)
+target_link_libraries(bench_nav_replay ${PROJECT_NAME}_ros)
+install(TARGETS bench_nav_monte_carlo bench_nav_replay
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test
@@ -95,5 +99,10 @@ if(CATKIN_ENABLE_TESTING)
   )
   if(TARGET ${PROJECT_NAME}_core_test)
     target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core)
+  endif()
+  # Bag regression through the replay reader (rosbag API, no roscore).
+  catkin_add_gtest(${PROJECT_NAME}_replay_test test/test_main.cpp test/test_replay.cpp)
+  if(TARGET ${PROJECT_NAME}_replay_test)
+    target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_ros)
   endif()
 endif()

@@ -1,0 +1,79 @@
+// Bag regression without roscore, in robot_localization's style: a synthetic mission bag with the
+// drivers' message types goes through nav_replay's reader; the final pose must be within a stated
+// tolerance of the recorded ground truth.
+#include "endurance_nav/replay.h"
+#include "endurance_nav/synthetic_bag.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace endurance_nav {
+namespace {
+
+std::string tempDir() {
+  return "/tmp/endurance_nav_replay_test_" + std::to_string(static_cast<long>(::getpid()));
+}
+
+TEST(Replay, FinalPoseWithinToleranceOfGroundTruth) {
+  const std::string dir = tempDir();
+  std::filesystem::create_directories(dir);
+  SyntheticConfig sc;
+  sc.waypoints = {{0.0, 0.0}, {250.0, 0.0}, {250.0, 50.0}, {0.0, 50.0}, {0.0, 0.0}};
+  sc.seed = 8;
+  sc.dvl_dropouts = {{200.0, 230.0}};
+  const Mounting mounting = defaultMounting();
+  applyMounting(mounting, &sc);
+  const std::string bag = dir + "/mission.bag";
+  std::string error;
+  std::size_t written = 0;
+  ASSERT_TRUE(writeSyntheticBag(sc, mounting, bag, 1000.0, &written, &error)) << error;
+  EXPECT_GT(written, 10000u);
+
+  ReplayOptions options;
+  options.bag = bag;
+  options.out_dir = dir + "/out";
+  const ReplayResult r = replayBag(options);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.have_truth);
+  EXPECT_EQ(r.mounting_source, "tf_static in the bag");
+  EXPECT_NEAR(r.distance, 600.0, 30.0);
+  // Stated tolerances: DR 0.5 % of 600 m, aided 1.0 m.
+  EXPECT_LT(r.return_error_dr, 3.0);
+  EXPECT_LT(r.return_error_aided, 1.0);
+  EXPECT_GT(r.fixes_accepted, 100u);
+  std::ifstream summary(options.out_dir + "/summary.json");
+  std::stringstream ss;
+  ss << summary.rdbuf();
+  EXPECT_NE(ss.str().find("\"return_error_aided_m\""), std::string::npos);
+  for (const char* f : {"trajectory_dr.csv", "trajectory_aided.csv", "fixes.csv",
+                        "ground_truth.csv", "error_over_time.csv"}) {
+    std::ifstream in(options.out_dir + "/" + f);
+    std::string header, first_row;
+    EXPECT_TRUE(std::getline(in, header) && std::getline(in, first_row)) << f;
+  }
+
+  options.use_usbl = false;
+  options.out_dir = dir + "/out_dr";
+  const ReplayResult dr = replayBag(options);
+  ASSERT_TRUE(dr.ok) << dr.error;
+  EXPECT_EQ(dr.fixes_accepted, 0u);
+  EXPECT_NEAR(dr.return_error_dr, r.return_error_dr, 1e-9);  // same DR filter, same data
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Replay, MissingBagIsAClearError) {
+  ReplayOptions options;
+  options.bag = "/nonexistent/mission.bag";
+  const ReplayResult r = replayBag(options);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("/nonexistent/mission.bag"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace endurance_nav
