@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   image_transport
   nodelet
   pluginlib
+  rosbag
   roscpp
   sensor_msgs
 )
@@ -21,7 +22,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS cv_bridge endurance_msgs image_transport nodelet pluginlib roscpp sensor_msgs
+  CATKIN_DEPENDS cv_bridge endurance_msgs image_transport nodelet pluginlib rosbag roscpp sensor_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -35,6 +36,7 @@ add_library(${PROJECT_NAME}_core
   src/docking_state_machine.cpp
   src/light_tracker.cpp
   src/spiral_planner.cpp
+  src/tracker_evaluation.cpp
 )
 target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 
@@ -44,7 +46,15 @@ target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCL
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+# evaluate_tracker: Table I from a bag and hand labels.
+add_library(${PROJECT_NAME}_bag_evaluation src/tools/bag_evaluation.cpp)
+target_include_directories(${PROJECT_NAME}_bag_evaluation SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_executable(evaluate_tracker src/tools/evaluate_tracker.cpp)
+target_link_libraries(evaluate_tracker ${PROJECT_NAME}_bag_evaluation)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_bag_evaluation
+  evaluate_tracker
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -73,10 +83,22 @@ if(CATKIN_ENABLE_TESTING)
     test/test_candidate_extractor.cpp
     test/test_light_tracker.cpp
     test/test_spiral_planner.cpp
+    test/test_tracker_evaluation.cpp
     test/test_controllers.cpp
     test/test_docking_state_machine.cpp
   )
   if(TARGET ${PROJECT_NAME}_test_core)
     target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
+  endif()
+  # evaluate_tracker on a bag written by the test (rosbag writes without a master).
+  catkin_add_gtest(${PROJECT_NAME}_test_evaluate_tracker
+    test/test_main.cpp
+    test/test_evaluate_tracker.cpp
+  )
+  if(TARGET ${PROJECT_NAME}_test_evaluate_tracker)
+    target_include_directories(${PROJECT_NAME}_test_evaluate_tracker SYSTEM PRIVATE
+      ${catkin_INCLUDE_DIRS})
+    target_link_libraries(${PROJECT_NAME}_test_evaluate_tracker ${PROJECT_NAME}_bag_evaluation
+      ${catkin_LIBRARIES})
   endif()
 endif()

@@ -19,6 +19,7 @@
   <depend>libopencv-dev</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
 

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "endurance_dock/tracker_evaluation.h"
+
+using endurance_dock::evaluateTracker;
+using endurance_dock::FrameAnswer;
+using endurance_dock::LabelRow;
+using endurance_dock::parseLabels;
+using endurance_dock::parseStamp;
+using endurance_dock::TableOne;
+
+TEST(TrackerEvaluation, Stamps) {
+  int64_t ns = 0;
+  ASSERT_TRUE(parseStamp("1000.000000001", &ns));
+  EXPECT_EQ(ns, 1000000000001LL);
+  ASSERT_TRUE(parseStamp("12.5", &ns));
+  EXPECT_EQ(ns, 12500000000LL);
+  ASSERT_TRUE(parseStamp("7", &ns));
+  EXPECT_EQ(ns, 7000000000LL);
+  EXPECT_FALSE(parseStamp("12.5e3", &ns));
+  EXPECT_FALSE(parseStamp("-1.0", &ns));
+  EXPECT_FALSE(parseStamp("1.0000000001", &ns));  // finer than ns
+  EXPECT_EQ(endurance_dock::formatStamp(1000000000001LL), "1000.000000001");
+}
+
+TEST(TrackerEvaluation, LabelsCsv) {
+  std::istringstream in("stamp,u,v\n1.0,10.5,20\n1.1,,\n");
+  std::vector<LabelRow> rows;
+  std::string error;
+  ASSERT_TRUE(parseLabels(in, &rows, &error)) << error;
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_TRUE(rows[0].has_target);
+  EXPECT_DOUBLE_EQ(rows[0].u, 10.5);
+  EXPECT_FALSE(rows[1].has_target);
+  std::istringstream bad("stamp,u,v\n1.0,10.5,\n");
+  EXPECT_FALSE(parseLabels(bad, &rows, &error));
+  EXPECT_NE(error.find("line 2"), std::string::npos) << error;
+  std::istringstream junk("stamp,u,v\nabc,1,2\n");
+  EXPECT_FALSE(parseLabels(junk, &rows, &error));
+}
+
+TEST(TrackerEvaluation, TableOneCountsRunsAndTimes) {
+  // 10 frames at 10 Hz, target labelled at (100, 100) in frames 1..9.
+  std::vector<LabelRow> labels;
+  std::vector<FrameAnswer> answers;
+  for (int i = 0; i < 10; ++i) {
+    LabelRow l;
+    l.stamp_ns = 1000000000LL + i * 100000000LL;
+    l.has_target = i >= 1;
+    l.u = l.v = 100.0;
+    labels.push_back(l);
+    FrameAnswer a;
+    a.stamp_ns = l.stamp_ns;
+    a.found = i >= 3 && i != 5 && i != 6;  // acquired at frame 3, drop over frames 5-6
+    a.u = i == 8 ? 150.0 : 101.0;          // misclassified at frame 8
+    a.v = 100.0;
+    answers.push_back(a);
+  }
+  int matched = 0;
+  const TableOne t = evaluateTracker(answers, labels, 10.0, &matched);
+  EXPECT_EQ(matched, 10);
+  EXPECT_EQ(t.total_frames, 10);
+  EXPECT_EQ(t.labelled_frames, 9);
+  EXPECT_EQ(t.acquisition_frames, 2);  // frames 1 and 2
+  EXPECT_NEAR(t.acquisition_time, 0.2, 1e-9);
+  EXPECT_EQ(t.drops, 1);
+  EXPECT_NEAR(t.drop_time, 0.2, 1e-9);
+  EXPECT_EQ(t.misclassifications, 1);
+  EXPECT_EQ(t.misclassified_frames, 1);
+  EXPECT_NEAR(t.misclassified_time, 0.1, 1e-9);
+  EXPECT_NEAR(t.mean_px_correct, 1.0, 1e-9);
+  EXPECT_NEAR(t.mean_px_all, (4.0 * 1.0 + 50.0) / 5.0, 1e-9);
+  const std::string json = endurance_dock::tableJson(t);
+  EXPECT_NE(json.find("\"drops\": 1"), std::string::npos) << json;
+  EXPECT_NE(endurance_dock::tableText(t).find("misclassifications"), std::string::npos);
+}
