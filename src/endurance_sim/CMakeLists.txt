@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.10)
+project(endurance_sim)
+
+add_compile_options(-std=c++17 -Wall -Wextra -Werror)
+# The physics runs as fast as the CPU allows in tests and `make run`; Eigen needs the optimiser.
+if(NOT CMAKE_BUILD_TYPE)
+  add_compile_options(-O2)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  endurance_msgs
+  geometry_msgs
+  nav_msgs
+  roscpp
+  rosgraph_msgs
+  std_msgs
+  tf2_ros
+  visualization_msgs
+)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs std_msgs tf2_ros
+                 visualization_msgs
+  DEPENDS EIGEN3 OpenCV
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+
+# ROS-free core: lake world, vehicle model and dynamics, contacts, display meshes. No ROS header.
+add_library(${PROJECT_NAME}_core
+  src/bathymetry_grid.cpp
+  src/contact_model.cpp
+  src/lake_world.cpp
+  src/simulator.cpp
+  src/vehicle_dynamics.cpp
+  src/vehicle_model.cpp
+  src/water_column.cpp
+  src/world_mesh.cpp
+  src/yaml_field.cpp
+)
+target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+
+# Thin ROS wrapper: the lake_sim node (owns /clock).
+add_executable(lake_sim src/ros/lake_sim_node.cpp src/ros/lake_sim_ros.cpp)
+target_include_directories(lake_sim PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(lake_sim ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(lake_sim ${catkin_EXPORTED_TARGETS})
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cmake/camera.cmake")
+  include(cmake/camera.cmake)
+endif()
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS lake_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY data launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/generate_lake.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/lake_sim.launch)
+  catkin_add_gtest(test_${PROJECT_NAME}_core
+    test/test_main.cpp
+    test/test_lake_world.cpp
+    test/test_world_errors.cpp
+    test/test_dynamics.cpp
+    test/test_world_mesh.cpp
+  )
+  target_compile_definitions(test_${PROJECT_NAME}_core PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
+
+  add_rostest(test/lake_sim.test)
+  add_rostest(test/lake_sim_bad_world.test)
+endif()

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <endurance_msgs/ThrusterCommand.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+
+#include "endurance_sim/lake_world.h"
+#include "endurance_sim/simulator.h"
+
+namespace endurance_sim {
+
+// ROS wrapper of the Simulator: owns the clock. Each physics step advances sim time by a fixed
+// dt and publishes /clock; the loop is paced against the wall clock by real_time_factor (0 = as
+// fast as the CPU allows). Not a nodelet on purpose: it must run its own loop, and it is the
+// time source of every other node (they run with /use_sim_time).
+class LakeSimRos {
+ public:
+  LakeSimRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+  // Reads and validates the parameters and files; on error prints a fatal message naming the
+  // parameter or file/field and the allowed range, and returns false.
+  bool init();
+  // Steps until ros::ok() turns false.
+  void run();
+
+ private:
+  void onThrusterCommand(const endurance_msgs::ThrusterCommand::ConstPtr& msg);
+  void publishGroundTruth(const ros::Time& stamp);
+  void publishContacts(const ros::Time& stamp);
+  void publishWorldMarkers();
+  bool readParameters(SimConfig& config);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
+  ros::Publisher clock_pub_;
+  ros::Publisher ground_truth_pub_;
+  ros::Publisher contacts_pub_;
+  ros::Publisher markers_pub_;
+  ros::Subscriber command_sub_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
+
+  std::shared_ptr<const LakeWorld> world_;
+  std::unique_ptr<Simulator> sim_;
+  SimConfig config_;
+  std::string map_frame_ = "map";
+  std::string base_frame_ = "base_link";
+  bool publish_tf_ = false;
+  double marker_cell_ = 25.0;  // [m] decimation of the bottom and ice meshes
+  double start_delay_ = 2.0;   // [s] wall time held at the initial sim time before stepping
+  std::uint64_t ground_truth_every_ = 4;  // physics steps between publications
+  std::uint64_t contacts_every_ = 20;
+};
+
+}  // namespace endurance_sim

@@ -1,0 +1,396 @@
+#include "endurance_sim/lake_sim_ros.h"
+
+#include <endurance_msgs/ContactState.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "endurance_sim/config_error.h"
+#include "endurance_sim/world_mesh.h"
+
+namespace endurance_sim {
+
+namespace {
+
+// Reads an optional double parameter and checks its range; throws ConfigError naming it.
+double doubleParam(const ros::NodeHandle& nh, const std::string& name, double fallback, double min,
+                   double max, const std::string& unit) {
+  if (!nh.hasParam(name)) {
+    return fallback;
+  }
+  double value = 0.0;
+  std::ostringstream expected;
+  expected << "a number in [" << min << ", " << max << "]" << (unit.empty() ? "" : " ") << unit;
+  if (!nh.getParam(name, value) || !std::isfinite(value) || value < min || value > max) {
+    std::string shown = "a value of another type";
+    double v = 0.0;
+    std::string text;
+    if (nh.getParam(name, v)) {
+      shown = std::to_string(v);
+    } else if (nh.getParam(name, text)) {
+      shown = "the string '" + text + "' (write exponents as 5.0e+5 for YAML 1.1)";
+    }
+    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected " + expected.str() +
+                      ", got " + shown);
+  }
+  return value;
+}
+
+std::string stringParam(const ros::NodeHandle& nh, const std::string& name,
+                        const std::string& fallback, const std::string& expected) {
+  if (!nh.hasParam(name)) {
+    if (fallback.empty()) {
+      throw ConfigError("parameter '" + nh.resolveName(name) + "' is missing: expected " +
+                        expected);
+    }
+    return fallback;
+  }
+  std::string value;
+  if (!nh.getParam(name, value) || value.empty()) {
+    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected " + expected);
+  }
+  return value;
+}
+
+bool boolParam(const ros::NodeHandle& nh, const std::string& name, bool fallback) {
+  if (!nh.hasParam(name)) {
+    return fallback;
+  }
+  bool value = fallback;
+  if (!nh.getParam(name, value)) {
+    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected true or false");
+  }
+  return value;
+}
+
+void fillMesh(visualization_msgs::Marker& marker, const ColouredMesh& mesh) {
+  marker.type = visualization_msgs::Marker::TRIANGLE_LIST;
+  marker.scale.x = marker.scale.y = marker.scale.z = 1.0;
+  marker.pose.orientation.w = 1.0;
+  marker.points.reserve(mesh.vertices.size());
+  marker.colors.reserve(mesh.colours.size());
+  float alpha = 1.0f;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    geometry_msgs::Point p;
+    p.x = mesh.vertices[i].x();
+    p.y = mesh.vertices[i].y();
+    p.z = mesh.vertices[i].z();
+    marker.points.push_back(p);
+    std_msgs::ColorRGBA c;
+    c.r = mesh.colours[i][0];
+    c.g = mesh.colours[i][1];
+    c.b = mesh.colours[i][2];
+    c.a = mesh.colours[i][3];
+    alpha = std::min(alpha, c.a);
+    marker.colors.push_back(c);
+  }
+  // rviz takes the marker's own colour alpha to decide whether to blend.
+  marker.color.r = marker.color.g = marker.color.b = 1.0f;
+  marker.color.a = alpha;
+}
+
+}  // namespace
+
+LakeSimRos::LakeSimRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+    : nh_(nh), private_nh_(private_nh) {}
+
+bool LakeSimRos::readParameters(SimConfig& c) {
+  const ros::NodeHandle& p = private_nh_;
+  c.physics_rate = doubleParam(p, "physics_rate", c.physics_rate, 100.0, 2000.0, "Hz");
+  c.real_time_factor = doubleParam(p, "real_time_factor", c.real_time_factor, 0.0, 100.0,
+                                   "(1 = real time, 0 = as fast as possible)");
+  c.ground_truth_rate =
+      doubleParam(p, "ground_truth_rate", c.ground_truth_rate, 1.0, c.physics_rate, "Hz");
+  c.contacts_rate = doubleParam(p, "contacts_rate", c.contacts_rate, 0.1, c.physics_rate, "Hz");
+  c.command_timeout = doubleParam(p, "command_timeout", c.command_timeout, 0.01, 10.0, "s");
+  c.initial_pose.x = doubleParam(p, "initial_pose/x", c.initial_pose.x, -1.0e5, 1.0e5, "m");
+  c.initial_pose.y = doubleParam(p, "initial_pose/y", c.initial_pose.y, -1.0e5, 1.0e5, "m");
+  c.initial_pose.z = doubleParam(p, "initial_pose/z", c.initial_pose.z, -12000.0, 100.0, "m");
+  c.initial_pose.yaw =
+      doubleParam(p, "initial_pose/yaw", c.initial_pose.yaw, -2 * M_PI, 2 * M_PI, "rad");
+  ContactParams& k = c.contact;
+  k.stiffness = doubleParam(p, "contact/stiffness", k.stiffness, 1.0e4, 1.0e7, "N/m");
+  k.damping_ratio = doubleParam(p, "contact/damping_ratio", k.damping_ratio, 0.0, 10.0, "");
+  k.friction = doubleParam(p, "contact/friction", k.friction, 0.0, 2.0, "");
+  k.slip_velocity = doubleParam(p, "contact/slip_velocity", k.slip_velocity, 1e-4, 1.0, "m/s");
+  k.release_gap = doubleParam(p, "contact/release_gap", k.release_gap, 0.0, 1.0, "m");
+  publish_tf_ = boolParam(p, "publish_tf", false);
+  map_frame_ = stringParam(p, "map_frame", "map", "a frame id");
+  base_frame_ = stringParam(p, "base_frame", "base_link", "a frame id");
+  marker_cell_ = doubleParam(p, "marker_cell", marker_cell_, 2.0, 500.0, "m");
+  start_delay_ = doubleParam(p, "start_delay", start_delay_, 0.0, 60.0, "s (wall clock)");
+  c.validate("parameters of " + p.getNamespace());
+  return true;
+}
+
+bool LakeSimRos::init() {
+  try {
+    readParameters(config_);
+    const std::string world_file =
+        stringParam(private_nh_, "world_file", "", "a path to the lake world YAML");
+    const std::string vehicle_file =
+        stringParam(private_nh_, "vehicle_file", "", "a path to vehicle.yaml");
+    world_ = std::make_shared<const LakeWorld>(LakeWorld::load(world_file));
+    const VehicleModel model = VehicleModel::load(vehicle_file);
+    const InitialPose& pose = config_.initial_pose;
+    const double depth = world_->depthAt(pose.x, pose.y);
+    if (pose.z > -world_->iceDraftAt(pose.x, pose.y) && !world_->insideHole(pose.x, pose.y)) {
+      throw ConfigError("parameter '" + private_nh_.resolveName("initial_pose/z") +
+                        "': expected below the ice underside (z < " +
+                        std::to_string(-world_->iceDraftAt(pose.x, pose.y)) + " m at that x, y)");
+    }
+    if (pose.z < -depth) {
+      throw ConfigError("parameter '" + private_nh_.resolveName("initial_pose/z") +
+                        "': expected above the lake bottom (z > " + std::to_string(-depth) +
+                        " m at that x, y)");
+    }
+    sim_ = std::make_unique<Simulator>(world_, model, config_);
+  } catch (const ConfigError& e) {
+    ROS_FATAL("lake_sim: %s", e.what());
+    return false;
+  } catch (const std::exception& e) {
+    ROS_FATAL("lake_sim: cannot start: %s", e.what());
+    return false;
+  }
+  const double dt = 1.0 / config_.physics_rate;
+  ground_truth_every_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::lround(1.0 / (config_.ground_truth_rate * dt))));
+  contacts_every_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::lround(1.0 / (config_.contacts_rate * dt))));
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  ground_truth_pub_ = nh_.advertise<nav_msgs::Odometry>("sim/ground_truth", 10);
+  contacts_pub_ = nh_.advertise<endurance_msgs::ContactState>("sim/contacts", 10);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
+  command_sub_ = nh_.subscribe("thrusters/command", 10, &LakeSimRos::onThrusterCommand, this,
+                               ros::TransportHints().tcpNoDelay());
+  if (publish_tf_) {
+    tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  }
+  publishWorldMarkers();
+  ROS_INFO("lake_sim: world '%s', %zu thrusters, %.0f Hz physics, real-time factor %.2f%s",
+           world_->name().c_str(), sim_->model().thrusters.size(), config_.physics_rate,
+           config_.real_time_factor,
+           config_.real_time_factor == 0.0 ? " (as fast as possible)" : "");
+  return true;
+}
+
+void LakeSimRos::onThrusterCommand(const endurance_msgs::ThrusterCommand::ConstPtr& msg) {
+  for (const double t : msg->thrust) {
+    if (!std::isfinite(t)) {
+      ROS_WARN_THROTTLE(5.0, "lake_sim: ignoring a thruster command with a non-finite thrust");
+      return;
+    }
+  }
+  if (!sim_->setThrustCommand(msg->thrust)) {
+    ROS_WARN_THROTTLE(5.0,
+                      "lake_sim: ignoring a thruster command of %zu thrusts (expected %zu, "
+                      "the order of vehicle.yaml)",
+                      msg->thrust.size(), sim_->model().thrusters.size());
+  }
+}
+
+void LakeSimRos::run() {
+  using Clock = std::chrono::steady_clock;
+  rosgraph_msgs::Clock clock;
+  clock.clock = ros::Time(sim_->time());
+  clock_pub_.publish(clock);
+  // Hold the initial time so that the nodes of the same launch connect before the physics runs
+  // (as fast as possible, the vehicle would otherwise be at the ice before anyone listens).
+  const auto hold_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(start_delay_));
+  while (ros::ok() && Clock::now() < hold_until) {
+    ros::spinOnce();
+    clock_pub_.publish(clock);
+    publishGroundTruth(clock.clock);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  auto wall_start = Clock::now();
+  double sim_start = sim_->time();
+  while (ros::ok()) {
+    ros::spinOnce();
+    try {
+      sim_->step();
+    } catch (const std::exception& e) {
+      ROS_FATAL("lake_sim: %s", e.what());
+      ros::shutdown();
+      return;
+    }
+    const ros::Time stamp(sim_->time());
+    clock.clock = stamp;
+    clock_pub_.publish(clock);
+    if (sim_->steps() % ground_truth_every_ == 0) {
+      publishGroundTruth(stamp);
+    }
+    if (sim_->steps() % contacts_every_ == 0) {
+      publishContacts(stamp);
+    }
+    if (config_.real_time_factor > 0.0) {
+      const double wall_elapsed = (sim_->time() - sim_start) / config_.real_time_factor;
+      const auto target = wall_start + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(wall_elapsed));
+      const auto now = Clock::now();
+      if (now > target + std::chrono::seconds(1)) {
+        // Far behind (CPU busy): restart the pacing instead of running a catch-up burst.
+        wall_start = now;
+        sim_start = sim_->time();
+      } else if (target > now) {
+        std::this_thread::sleep_until(target);
+      }
+    }
+  }
+}
+
+void LakeSimRos::publishGroundTruth(const ros::Time& stamp) {
+  const VehicleState& s = sim_->state();
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = map_frame_;
+  odom.child_frame_id = base_frame_;
+  odom.pose.pose.position.x = s.position.x();
+  odom.pose.pose.position.y = s.position.y();
+  odom.pose.pose.position.z = s.position.z();
+  odom.pose.pose.orientation.w = s.orientation.w();
+  odom.pose.pose.orientation.x = s.orientation.x();
+  odom.pose.pose.orientation.y = s.orientation.y();
+  odom.pose.pose.orientation.z = s.orientation.z();
+  // Twist in the child frame (base_link), as nav_msgs/Odometry specifies.
+  odom.twist.twist.linear.x = s.linear_velocity.x();
+  odom.twist.twist.linear.y = s.linear_velocity.y();
+  odom.twist.twist.linear.z = s.linear_velocity.z();
+  odom.twist.twist.angular.x = s.angular_velocity.x();
+  odom.twist.twist.angular.y = s.angular_velocity.y();
+  odom.twist.twist.angular.z = s.angular_velocity.z();
+  ground_truth_pub_.publish(odom);
+  if (tf_broadcaster_) {
+    geometry_msgs::TransformStamped t;
+    t.header = odom.header;
+    t.child_frame_id = base_frame_;
+    t.transform.translation.x = s.position.x();
+    t.transform.translation.y = s.position.y();
+    t.transform.translation.z = s.position.z();
+    t.transform.rotation = odom.pose.pose.orientation;
+    tf_broadcaster_->sendTransform(t);
+  }
+}
+
+void LakeSimRos::publishContacts(const ros::Time& stamp) {
+  const ContactCounter& c = sim_->contacts();
+  endurance_msgs::ContactState msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = map_frame_;
+  msg.ice_contacts = c.events(Surface::kIce);
+  msg.bottom_contacts = c.events(Surface::kBottom);
+  msg.hole_wall_contacts = c.events(Surface::kHoleWall);
+  msg.glacier_contacts = c.events(Surface::kGlacier);
+  msg.touching_ice = c.touching(Surface::kIce);
+  msg.touching_bottom = c.touching(Surface::kBottom);
+  msg.touching_hole_wall = c.touching(Surface::kHoleWall);
+  msg.touching_glacier = c.touching(Surface::kGlacier);
+  msg.max_penetration = c.maxPenetration();
+  contacts_pub_.publish(msg);
+}
+
+void LakeSimRos::publishWorldMarkers() {
+  visualization_msgs::MarkerArray array;
+  const ros::Time stamp(0);  // latest available: the markers are static in map
+  int id = 0;
+  auto base = [&](const std::string& ns) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = map_frame_;
+    m.header.stamp = stamp;
+    m.ns = ns;
+    m.id = id++;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.frame_locked = false;
+    return m;
+  };
+  const LakeWorld& w = *world_;
+
+  visualization_msgs::Marker bottom = base("lake_bottom");
+  fillMesh(bottom, lakeBottomMesh(w, marker_cell_));
+  array.markers.push_back(bottom);
+
+  visualization_msgs::Marker ice = base("ice_underside");
+  fillMesh(ice, iceUndersideMesh(w, marker_cell_, 0.45));
+  array.markers.push_back(ice);
+
+  // Around the hole, where the camera usually is, the ice is drawn finer and more opaque.
+  visualization_msgs::Marker ice_near = base("ice_near_hole");
+  fillMesh(ice_near, iceNearHoleMesh(w, 1.5 * marker_cell_, 12, 48, 0.85));
+  array.markers.push_back(ice_near);
+
+  visualization_msgs::Marker glacier = base("glacier_face");
+  fillMesh(glacier, glacierFaceMesh(w, 20.0));
+  array.markers.push_back(glacier);
+
+  const Eigen::Vector2d hc = w.holeCentre();
+  const double draft = w.iceDraftAt(hc.x(), hc.y());
+  visualization_msgs::Marker hole = base("melt_hole");
+  hole.type = visualization_msgs::Marker::CYLINDER;
+  hole.pose.position.x = hc.x();
+  hole.pose.position.y = hc.y();
+  hole.pose.position.z = 0.5 * (w.iceFreeboard() - draft);
+  hole.scale.x = hole.scale.y = 2.0 * w.holeRadius();
+  hole.scale.z = w.iceFreeboard() + draft;
+  hole.color.r = 0.05f;
+  hole.color.g = 0.08f;
+  hole.color.b = 0.15f;
+  hole.color.a = 0.6f;
+  array.markers.push_back(hole);
+
+  visualization_msgs::Marker ring = base("melt_hole");
+  ring.type = visualization_msgs::Marker::LINE_STRIP;
+  ring.scale.x = 0.08;
+  ring.color.r = ring.color.g = ring.color.b = 0.1f;
+  ring.color.a = 1.0f;
+  for (int i = 0; i <= 48; ++i) {
+    geometry_msgs::Point p;
+    p.x = hc.x() + w.holeRadius() * std::cos(2.0 * M_PI * i / 48);
+    p.y = hc.y() + w.holeRadius() * std::sin(2.0 * M_PI * i / 48);
+    p.z = -draft;
+    ring.points.push_back(p);
+  }
+  array.markers.push_back(ring);
+
+  visualization_msgs::Marker transponder = base("usbl_transponder");
+  transponder.type = visualization_msgs::Marker::SPHERE;
+  transponder.pose.position.x = w.transponderPosition().x();
+  transponder.pose.position.y = w.transponderPosition().y();
+  transponder.pose.position.z = w.transponderPosition().z();
+  transponder.scale.x = transponder.scale.y = transponder.scale.z = 0.4;
+  transponder.color.r = 1.0f;
+  transponder.color.g = 0.3f;
+  transponder.color.b = 0.1f;
+  transponder.color.a = 1.0f;
+  array.markers.push_back(transponder);
+
+  auto label = [&](const std::string& text, double x, double y, double z, double size) {
+    visualization_msgs::Marker t = base("labels");
+    t.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    t.text = text;
+    t.pose.position.x = x;
+    t.pose.position.y = y;
+    t.pose.position.z = z;
+    t.scale.z = size;
+    t.color.r = t.color.g = t.color.b = 1.0f;
+    t.color.a = 1.0f;
+    array.markers.push_back(t);
+  };
+  label("melt hole", hc.x(), hc.y(), w.iceFreeboard() + 1.0, 0.6);
+  label("USBL transponder", w.transponderPosition().x(), w.transponderPosition().y(),
+        w.transponderPosition().z() + 0.6, 0.4);
+  const Eigen::Vector2d g = w.glacierVertices()[w.glacierVertices().size() / 2];
+  label("Taylor Glacier", g.x(), g.y(), w.glacierTop() + 10.0, 40.0);
+  label(w.name(), 0.0, 0.0, 60.0, 60.0);
+  markers_pub_.publish(array);
+}
+
+}  // namespace endurance_sim
