@@ -9,6 +9,7 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   nodelet
   pluginlib
+  rosbag
   roscpp
   sensor_msgs
 )
@@ -18,7 +19,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS diagnostic_updater endurance_msgs geometry_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS diagnostic_updater endurance_msgs geometry_msgs nodelet pluginlib rosbag roscpp
     sensor_msgs
   DEPENDS Boost
 )
@@ -62,7 +63,9 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIB
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 add_executable(endurance_decode tools/endurance_decode.cpp)
-target_link_libraries(endurance_decode ${PROJECT_NAME}_core)
+target_include_directories(endurance_decode SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(endurance_decode ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(endurance_decode ${catkin_EXPORTED_TARGETS})
 
 if(benchmark_FOUND)
   add_executable(bench_parsers bench/bench_parsers.cpp)
@@ -78,6 +81,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
 install(TARGETS endurance_decode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS fuzz/run_fuzz.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -102,6 +106,8 @@ if(CATKIN_ENABLE_TESTING)
 
   # Nodelets against emulated devices over loopback TCP/UDP and a pty.
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   add_rostest_gtest(test_driver_nodelets test/rostest/driver_nodelets.test
     test/rostest/test_driver_nodelets.cpp)
   target_include_directories(test_driver_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

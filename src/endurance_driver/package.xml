@@ -19,9 +19,11 @@
   <depend>geometry_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
 
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>yaml-cpp</test_depend>

@@ -1,4 +1,5 @@
-// endurance_decode: decodes a raw device capture to JSON lines (one message per line, SI
+// endurance_decode: decodes a raw device capture (or the endurance_msgs/RawData messages of
+// one topic of a bag, device -> host direction) to JSON lines (one message per line, SI
 // units) on stdout; error counters on stderr. Exit 0 on success, 1 on bad arguments,
 // 2 on an unreadable file.
 #include <cstdio>
@@ -9,6 +10,12 @@
 #include <string>
 #include <vector>
 
+#include <endurance_msgs/RawData.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <sys/stat.h>
+
 #include "endurance_driver/protocol/json_decoder.h"
 
 namespace {
@@ -16,7 +23,8 @@ namespace {
 void usage() {
   std::cerr << "usage: endurance_decode --protocol {mip,pd0,paro,psimssb,pa500,sonde,copley} "
                "[--paro-unit U] [--sonde-columns SPEC] [--sonde-delimiter C] "
-               "[--sonde-hydrolab] [--pa500-min M] [--pa500-max M] FILE\n";
+               "[--sonde-hydrolab] [--pa500-min M] [--pa500-max M] FILE\n"
+               "       endurance_decode --protocol P [options] --bag BAG --topic RAW_TOPIC\n";
 }
 
 bool parseDoubleArg(const char* text, double* out) {
@@ -31,6 +39,8 @@ int main(int argc, char** argv) {
   using endurance_driver::protocol::DecoderOptions;
   std::string protocol;
   std::string file;
+  std::string bag;
+  std::string topic;
   DecoderOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -45,6 +55,12 @@ int main(int argc, char** argv) {
     if (arg == "--protocol") {
       if ((v = next("--protocol")) == nullptr) return 1;
       protocol = v;
+    } else if (arg == "--bag") {
+      if ((v = next("--bag")) == nullptr) return 1;
+      bag = v;
+    } else if (arg == "--topic") {
+      if ((v = next("--topic")) == nullptr) return 1;
+      topic = v;
     } else if (arg == "--paro-unit") {
       if ((v = next("--paro-unit")) == nullptr) return 1;
       options.paro_unit = v;
@@ -80,7 +96,7 @@ int main(int argc, char** argv) {
       file = arg;
     }
   }
-  if (protocol.empty() || file.empty()) {
+  if (protocol.empty() || (file.empty() == bag.empty()) || (!bag.empty() && topic.empty())) {
     usage();
     return 1;
   }
@@ -90,6 +106,44 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "endurance_decode: " << e.what() << "\n";
     return 1;
+  }
+  if (!bag.empty()) {
+    try {
+      rosbag::Bag b(bag, rosbag::bagmode::Read);
+      rosbag::View view(b, rosbag::TopicQuery(topic));
+      std::size_t messages = 0;
+      for (const rosbag::MessageInstance& m : view) {
+        const auto raw = m.instantiate<endurance_msgs::RawData>();
+        if (raw == nullptr) {
+          std::cerr << "endurance_decode: topic '" << topic << "' is not endurance_msgs/RawData\n";
+          return 1;
+        }
+        if (raw->direction != endurance_msgs::RawData::DIRECTION_IN) {
+          continue;
+        }
+        ++messages;
+        decoder->feed(raw->data.data(), raw->data.size(), std::cout);
+      }
+      if (messages == 0) {
+        std::cerr << "endurance_decode: no device->host RawData on '" << topic << "' in " << bag
+                  << "\n";
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "endurance_decode: cannot read bag '" << bag << "': " << e.what() << "\n";
+      return 2;
+    }
+    decoder->finish(std::cout);
+    const auto& s = decoder->stats();
+    std::cerr << "frames_ok=" << s.frames_ok << " checksum_failures=" << s.checksum_failures
+              << " resyncs=" << s.resyncs << " bytes_discarded=" << s.bytes_discarded
+              << " truncated=" << s.truncated << " malformed=" << s.malformed << "\n";
+    return 0;
+  }
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0 || S_ISDIR(st.st_mode)) {
+    std::cerr << "endurance_decode: cannot open '" << file
+              << "': " << (S_ISDIR(st.st_mode) ? "is a directory" : std::strerror(errno)) << "\n";
+    return 2;
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) {

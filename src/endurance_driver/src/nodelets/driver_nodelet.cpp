@@ -1,7 +1,5 @@
 #include "endurance_driver/nodelets/driver_nodelet.h"
 
-#include <endurance_msgs/RawData.h>
-
 #include <sstream>
 #include <stdexcept>
 
@@ -29,8 +27,12 @@ DriverNodelet::~DriverNodelet() {
 void DriverNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
+  std::string raw_input;
+  pnh.param<std::string>("raw_input_topic", raw_input, "");
   try {
-    if (!pnh.getParam("uri", uri_)) {
+    if (!raw_input.empty()) {
+      uri_ = "file:///dev/null";  // placeholder: no device in reparse mode
+    } else if (!pnh.getParam("uri", uri_)) {
       throw std::invalid_argument(
           "parameter ~uri is required (serial://, tcp://, udp://, file://)");
     }
@@ -55,7 +57,6 @@ void DriverNodelet::onInit() {
     NODELET_FATAL("%s: %s", getName().c_str(), e.what());
     throw;
   }
-  raw_pub_ = nh.advertise<endurance_msgs::RawData>("raw/" + device_name_, 100);
   updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
   updater_->setHardwareID(device_name_ + " " + uri_);
   freq_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
@@ -63,7 +64,25 @@ void DriverNodelet::onInit() {
       device_name_ + " frame rate");
   updater_->add(*freq_);
   updater_->add(device_name_ + " link", this, &DriverNodelet::diagnose);
+  if (!raw_input.empty()) {
+    // Reparse mode: the bytes come from a recording; nothing is re-published raw.
+    uri_ = "raw topic " + raw_input;
+    connected_ = true;
+    raw_sub_ = nh.subscribe(raw_input, 1000, &DriverNodelet::rawInputCb, this);
+    return;
+  }
+  raw_pub_ = nh.advertise<endurance_msgs::RawData>("raw/" + device_name_, 100);
   worker_ = std::thread(&DriverNodelet::run, this);
+}
+
+void DriverNodelet::rawInputCb(const endurance_msgs::RawData::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(parse_mutex_);
+  if (msg->direction == endurance_msgs::RawData::DIRECTION_OUT) {
+    handleSentBytes(msg->data.data(), msg->data.size());
+    return;
+  }
+  handleBytes(msg->data.data(), msg->data.size(), msg->header.stamp);
+  updater_->update();
 }
 
 void DriverNodelet::send(const std::string& bytes) {

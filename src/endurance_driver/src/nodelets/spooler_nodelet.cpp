@@ -87,6 +87,21 @@ class SpoolerNodelet : public DriverNodelet {
 
   protocol::ParserStats parserStats() const override { return parser_.stats(); }
 
+  void handleSentBytes(const std::uint8_t* data, std::size_t n) override {
+    // Commands recorded on the way out, so the recorded replies pair as they did live.
+    for (std::size_t i = 0; i < n; ++i) {
+      const char ch = static_cast<char>(data[i]);
+      if (ch == '\r' || ch == '\n') {
+        if (const auto c = copley::CopleyParser::parseCommand(sent_line_)) {
+          parser_.expect(*c);
+        }
+        sent_line_.clear();
+      } else if (sent_line_.size() < 64) {
+        sent_line_.push_back(ch);
+      }
+    }
+  }
+
   void addDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
     stat.add("drive error replies", drive_errors_);
     stat.add("reply timeouts", reply_timeouts_);
@@ -180,6 +195,7 @@ class SpoolerNodelet : public DriverNodelet {
 
   copley::CopleyParser parser_;
   copley::DriveState state_;
+  std::string sent_line_;  // reparse mode: partial recorded command line
   std::mutex mutex_;
   std::deque<copley::Command> commands_;
   ros::Publisher state_pub_;

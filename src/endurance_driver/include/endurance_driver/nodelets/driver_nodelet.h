@@ -13,6 +13,9 @@
 //   expected_rate   (double, per device [Hz], > 0)  for the frequency diagnostic
 //   max_age         (double, 3/expected_rate [s])   last good frame older -> ERROR
 //   read_timeout    (double, 0.02 [s])      worker poll period
+//   raw_input_topic (string, "")            reparse mode: no device; parse the device->host
+//                                           RawData of this topic (e.g. from rosbag play)
+//                                           instead, stamped with the RawData stamps
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -26,6 +29,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+
+#include <endurance_msgs/RawData.h>
 
 #include "endurance_driver/protocol/parser_stats.h"
 #include "endurance_driver/transport/transport.h"
@@ -48,6 +53,8 @@ class DriverNodelet : public nodelet::Nodelet {
   /// Called from the worker thread with bytes just read.
   virtual void handleBytes(const std::uint8_t* data, std::size_t n, const ros::Time& arrival) = 0;
   virtual protocol::ParserStats parserStats() const = 0;
+  /// Reparse mode only: host->device bytes found in the recording (e.g. to pair replies).
+  virtual void handleSentBytes(const std::uint8_t* /*data*/, std::size_t /*n*/) {}
   /// Called from the worker thread after each (re)connection, e.g. to start the output.
   virtual void onConnected() {}
   /// Called from the worker thread every loop (about read_timeout), e.g. to poll a drive.
@@ -71,6 +78,7 @@ class DriverNodelet : public nodelet::Nodelet {
  private:
   void onInit() final;
   void run();
+  void rawInputCb(const endurance_msgs::RawData::ConstPtr& msg);
   void publishRaw(const std::uint8_t* data, std::size_t n, std::uint8_t direction,
                   const ros::Time& stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -81,6 +89,8 @@ class DriverNodelet : public nodelet::Nodelet {
   std::mutex out_mutex_;
   std::deque<std::string> out_queue_;
   ros::Publisher raw_pub_;
+  ros::Subscriber raw_sub_;
+  std::mutex parse_mutex_;  // reparse mode: callbacks may run on several threads
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   std::unique_ptr<diagnostic_updater::FrequencyStatus> freq_;
   double min_rate_ = 0.0;       // [Hz]
