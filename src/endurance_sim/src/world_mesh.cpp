@@ -19,7 +19,7 @@ Eigen::Vector4f bottomColour(double depth, double max_depth) {
   // Sediment brown, darker with depth so the basin's shape reads in rviz.
   const float t =
       static_cast<float>(std::min(std::max(depth / std::max(max_depth, 1.0), 0.0), 1.0));
-  return Eigen::Vector4f(0.72f - 0.25f * t, 0.52f - 0.2f * t, 0.30f - 0.14f * t, 1.0f);
+  return Eigen::Vector4f(0.66f - 0.22f * t, 0.44f - 0.16f * t, 0.20f - 0.10f * t, 1.0f);
 }
 
 }  // namespace
@@ -51,7 +51,7 @@ ColouredMesh lakeBottomMesh(const LakeWorld& world, double cell) {
   return m;
 }
 
-ColouredMesh iceUndersideMesh(const LakeWorld& world, double cell, double alpha) {
+ColouredMesh iceUndersideMesh(const LakeWorld& world, double cell, double alpha, double keep_out) {
   ColouredMesh m;
   const BathymetryGrid& g = world.bathymetry();
   const int nx = std::max(1, static_cast<int>((g.xMax() - g.xMin()) / cell));
@@ -64,16 +64,18 @@ ColouredMesh iceUndersideMesh(const LakeWorld& world, double cell, double alpha)
     const double y = g.yMin() + j * dy;
     return Eigen::Vector3d(x, y, -world.iceDraftAt(x, y));
   };
-  const double keep_out = world.holeRadius() + 1.5 * std::max(dx, dy);
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
       const Eigen::Vector3d a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1),
                             d = vertex(i, j + 1);
       const Eigen::Vector3d centre = 0.25 * (a + b + c + d);
+      double farthest = 0.0;  // [m] from the hole axis, of the cell's corners
+      for (const Eigen::Vector3d* v : {&a, &b, &c, &d}) {
+        farthest = std::max(farthest, world.distanceFromHoleAxis(v->x(), v->y()));
+      }
       if (world.depthAt(centre.x(), centre.y()) <= world.iceDraftAt(centre.x(), centre.y()) ||
-          world.glacierSignedDistance(centre.x(), centre.y()) < 0.0 ||
-          world.distanceFromHoleAxis(centre.x(), centre.y()) < keep_out) {
-        continue;  // grounded ice, glacier, or the fine mesh around the hole
+          world.glacierSignedDistance(centre.x(), centre.y()) < 0.0 || farthest < keep_out) {
+        continue;  // grounded ice, glacier, or inside the mesh around the hole
       }
       addQuad(m, a, b, c, d, colour, colour, colour, colour);
     }

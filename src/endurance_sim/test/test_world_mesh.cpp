@@ -22,12 +22,20 @@ TEST(WorldMesh, BottomIsBrownAndFollowsTheBathymetry) {
 }
 
 TEST(WorldMesh, IceUndersideAvoidsTheHoleAndIsTranslucent) {
-  const ColouredMesh ice = iceUndersideMesh(*lake(), 50.0, 0.6);
+  const ColouredMesh ice = iceUndersideMesh(*lake(), 50.0, 0.6, 60.0);
   ASSERT_GT(ice.triangles(), 500u);
   for (std::size_t i = 0; i < ice.vertices.size(); ++i) {
     EXPECT_LT(ice.vertices[i].z(), -2.5);
     EXPECT_GT(ice.vertices[i].z(), -4.0);
     EXPECT_FLOAT_EQ(ice.colours[i][3], 0.6f);
+  }
+  // No cell lies entirely within the keep-out disk around the hole.
+  for (std::size_t t = 0; t < ice.triangles(); ++t) {
+    double farthest = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      farthest = std::max(farthest, ice.vertices[3 * t + k].head<2>().norm());
+    }
+    EXPECT_GE(farthest, 60.0);
   }
   const ColouredMesh ring = iceNearHoleMesh(*lake(), 30.0, 10, 36, 0.8);
   EXPECT_EQ(ring.triangles(), 2u * 10u * 36u);

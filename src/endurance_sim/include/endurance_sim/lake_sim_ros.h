@@ -48,8 +48,9 @@ class LakeSimRos {
   std::string map_frame_ = "map";
   std::string base_frame_ = "base_link";
   bool publish_tf_ = false;
-  double marker_cell_ = 25.0;  // [m] decimation of the bottom and ice meshes
-  double start_delay_ = 2.0;   // [s] wall time held at the initial sim time before stepping
+  double marker_cell_ = 25.0;      // [m] decimation of the bottom and ice meshes
+  double near_ice_radius_ = 60.0;  // [m] clear ice drawn around the hole
+  double start_delay_ = 2.0;       // [s] wall time held at the initial sim time before stepping
   std::uint64_t ground_truth_every_ = 4;  // physics steps between publications
   std::uint64_t contacts_every_ = 20;
 };

@@ -20,9 +20,10 @@ struct ColouredMesh {
 // is left out.
 ColouredMesh lakeBottomMesh(const LakeWorld& world, double cell);
 
-// Ice underside where there is water under the ice, on a grid of `cell` [m]; cells touching the
-// melt hole are left out. `alpha` is the opacity.
-ColouredMesh iceUndersideMesh(const LakeWorld& world, double cell, double alpha);
+// Ice underside where there is water under the ice, on a grid of `cell` [m]; cells entirely
+// within `keep_out` [m] of the hole axis are left out (iceNearHoleMesh draws them). `alpha` is
+// the opacity.
+ColouredMesh iceUndersideMesh(const LakeWorld& world, double cell, double alpha, double keep_out);
 
 // Ice underside around the melt hole at fine resolution: an annulus from the hole wall to
 // `outer_radius` [m], `rings` x `segments` quads.

@@ -124,6 +124,7 @@ bool LakeSimRos::readParameters(SimConfig& c) {
   map_frame_ = stringParam(p, "map_frame", "map", "a frame id");
   base_frame_ = stringParam(p, "base_frame", "base_link", "a frame id");
   marker_cell_ = doubleParam(p, "marker_cell", marker_cell_, 2.0, 500.0, "m");
+  near_ice_radius_ = doubleParam(p, "marker_near_ice_radius", near_ice_radius_, 2.0, 1000.0, "m");
   start_delay_ = doubleParam(p, "start_delay", start_delay_, 0.0, 60.0, "s (wall clock)");
   c.validate("parameters of " + p.getNamespace());
   return true;
@@ -318,13 +319,15 @@ void LakeSimRos::publishWorldMarkers() {
   fillMesh(bottom, lakeBottomMesh(w, marker_cell_));
   array.markers.push_back(bottom);
 
+  // Ice underside: whitish and nearly opaque over the lake, but nearly clear within
+  // near_ice_radius of the hole, where the camera usually looks through it at the vehicle and the
+  // bottom (rviz blends translucent markers without sorting them against each other).
   visualization_msgs::Marker ice = base("ice_underside");
-  fillMesh(ice, iceUndersideMesh(w, marker_cell_, 0.45));
+  fillMesh(ice, iceUndersideMesh(w, marker_cell_, 0.85, near_ice_radius_));
   array.markers.push_back(ice);
 
-  // Around the hole, where the camera usually is, the ice is drawn finer and more opaque.
-  visualization_msgs::Marker ice_near = base("ice_near_hole");
-  fillMesh(ice_near, iceNearHoleMesh(w, 1.5 * marker_cell_, 12, 48, 0.85));
+  visualization_msgs::Marker ice_near = base("ice_underside");
+  fillMesh(ice_near, iceNearHoleMesh(w, near_ice_radius_, 20, 64, 0.2));
   array.markers.push_back(ice_near);
 
   visualization_msgs::Marker glacier = base("glacier_face");
