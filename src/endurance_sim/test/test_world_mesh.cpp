@@ -29,11 +29,11 @@ TEST(WorldMesh, IceUndersideAvoidsTheHoleAndIsTranslucent) {
     EXPECT_GT(ice.vertices[i].z(), -4.0);
     EXPECT_FLOAT_EQ(ice.colours[i][3], 0.6f);
   }
-  // No cell lies entirely within the keep-out disk around the hole.
-  for (std::size_t t = 0; t < ice.triangles(); ++t) {
+  // No cell (two triangles, six vertices) lies entirely within the keep-out disk of the hole.
+  for (std::size_t q = 0; q + 6 <= ice.vertices.size(); q += 6) {
     double farthest = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      farthest = std::max(farthest, ice.vertices[3 * t + k].head<2>().norm());
+    for (std::size_t k = 0; k < 6; ++k) {
+      farthest = std::max(farthest, ice.vertices[q + k].head<2>().norm());
     }
     EXPECT_GE(farthest, 60.0);
   }
