@@ -4,9 +4,12 @@ project(endurance_driver)
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
+  camera_info_manager
+  cv_bridge
   diagnostic_updater
   endurance_msgs
   geometry_msgs
+  image_transport
   nodelet
   pluginlib
   rosbag
@@ -14,13 +17,14 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
 )
 find_package(Boost REQUIRED COMPONENTS system)
+find_package(OpenCV REQUIRED COMPONENTS core videoio)
 find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS diagnostic_updater endurance_msgs geometry_msgs nodelet pluginlib rosbag roscpp
-    sensor_msgs
+  CATKIN_DEPENDS camera_info_manager cv_bridge diagnostic_updater endurance_msgs geometry_msgs
+    image_transport nodelet pluginlib rosbag roscpp sensor_msgs
   DEPENDS Boost
 )
 
@@ -28,6 +32,7 @@ include_directories(include ${Boost_INCLUDE_DIRS})
 
 # ROS-free core: protocol parsers/encoders and byte transports. No ROS header in here.
 add_library(${PROJECT_NAME}_core
+  src/camera_source.cpp
   src/protocol/ascii_util.cpp
   src/protocol/copley.cpp
   src/protocol/json_decoder.cpp
@@ -51,6 +56,7 @@ target_link_libraries(${PROJECT_NAME}_core ${Boost_LIBRARIES})
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/ahrs_nodelet.cpp
   src/nodelets/altimeter_nodelet.cpp
+  src/nodelets/camera_nodelet.cpp
   src/nodelets/depth_nodelet.cpp
   src/nodelets/driver_nodelet.cpp
   src/nodelets/dvl_nodelet.cpp
@@ -58,8 +64,10 @@ add_library(${PROJECT_NAME}_nodelets
   src/nodelets/spooler_nodelet.cpp
   src/nodelets/usbl_nodelet.cpp
 )
-target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+  ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES}
+  ${OpenCV_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 add_executable(endurance_decode tools/endurance_decode.cpp)
@@ -81,12 +89,13 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
 install(TARGETS endurance_decode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS fuzz/run_fuzz.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(yaml-cpp REQUIRED)
   catkin_add_gtest(test_protocols
+    test/test_camera_source.cpp
     test/test_main.cpp
     test/test_mip.cpp
     test/test_pd0.cpp
@@ -110,7 +119,9 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
   add_rostest_gtest(test_driver_nodelets test/rostest/driver_nodelets.test
     test/rostest/test_driver_nodelets.cpp)
-  target_include_directories(test_driver_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_driver_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES} util)
+  target_include_directories(test_driver_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+    ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(test_driver_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES}
+    ${OpenCV_LIBRARIES} util)
   add_dependencies(test_driver_nodelets ${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 endif()

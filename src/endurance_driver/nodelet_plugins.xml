@@ -20,4 +20,7 @@
   <class name="endurance_driver/spooler" type="endurance_driver::SpoolerNodelet" base_class_type="nodelet::Nodelet">
     <description>Copley ASCII winch servo: SpoolerState on spooler/state, SpoolerCommand on spooler/command.</description>
   </class>
+  <class name="endurance_driver/camera" type="endurance_driver::CameraNodelet" base_class_type="nodelet::Nodelet">
+    <description>Upward camera over cv::VideoCapture: camera_up/image_raw + camera_info.</description>
+  </class>
 </library>

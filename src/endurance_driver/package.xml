@@ -14,9 +14,13 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>boost</depend>
+  <depend>camera_info_manager</depend>
+  <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>image_transport</depend>
+  <depend>libopencv-dev</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>

@@ -14,14 +14,19 @@
 #include <poll.h>
 #include <pty.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/Range.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
 #include <vector>
 
@@ -315,6 +320,47 @@ TEST(DriverNodelets, SpoolerPollsTheDriveAndTranslatesCommands) {
   EXPECT_NEAR(s.motor_current, 1.5, 1e-9);
   EXPECT_EQ(s.fault_register, 0u);
   EXPECT_EQ(s.mode, endurance_msgs::SpoolerState::MODE_POSITION);
+}
+
+TEST(DriverNodelets, CameraFromVideoFileWithCalibration) {
+  ros::NodeHandle nh;
+  const std::string video = "/tmp/endurance_driver_test_camera.avi";
+  const std::string calib = "/tmp/endurance_driver_test_camera.yaml";
+  {
+    cv::VideoWriter w(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(64, 48));
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 10; ++i) {
+      w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(20 * i, 100, 200)));
+    }
+  }
+  std::ofstream(calib)
+      << "image_width: 64\nimage_height: 48\ncamera_name: camera_up\n"
+         "camera_matrix: {rows: 3, cols: 3, data: [50, 0, 32, 0, 50, 24, 0, 0, 1]}\n"
+         "distortion_model: plumb_bob\n"
+         "distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n"
+         "rectification_matrix: {rows: 3, cols: 3, data: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n"
+         "projection_matrix: {rows: 3, cols: 4, data: [50, 0, 32, 0, 0, 50, 24, 0, 0, 0, 1, 0]}\n";
+  ros::param::set("/camera_up/source", video);
+  ros::param::set("/camera_up/camera_info_url", "file://" + calib);
+  ros::param::set("/camera_up/expected_rate", 10.0);
+  Collector<sensor_msgs::Image> images(nh, "camera_up/image_raw");
+  Collector<sensor_msgs::CameraInfo> infos(nh, "camera_up/camera_info");
+  nodelet::NodeletLoad load;
+  load.request.name = "/camera_up";
+  load.request.type = "endurance_driver/camera";
+  ASSERT_TRUE(ros::service::waitForService("/manager/load_nodelet", ros::Duration(kGuard)));
+  ASSERT_TRUE(ros::service::call("/manager/load_nodelet", load));
+  ASSERT_TRUE(load.response.success);
+  ASSERT_TRUE(waitFor([&] { return images.size() >= 3 && infos.size() >= 3; }));
+  const auto img = images.get().front();
+  EXPECT_EQ(img.width, 64u);
+  EXPECT_EQ(img.height, 48u);
+  EXPECT_EQ(img.encoding, "bgr8");
+  EXPECT_EQ(img.header.frame_id, "camera_up_optical_frame");
+  const auto info = infos.get().front();
+  EXPECT_DOUBLE_EQ(info.K[0], 50.0);
+  EXPECT_DOUBLE_EQ(info.K[2], 32.0);
+  EXPECT_EQ(info.header.stamp, images.get().front().header.stamp);
 }
 
 }  // namespace
