@@ -7,9 +7,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
+  actionlib
   cv_bridge
   endurance_msgs
   image_transport
+  nav_msgs
   nodelet
   pluginlib
   rosbag
@@ -22,7 +24,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS cv_bridge endurance_msgs image_transport nodelet pluginlib rosbag roscpp sensor_msgs
+  CATKIN_DEPENDS actionlib cv_bridge endurance_msgs image_transport nav_msgs nodelet pluginlib rosbag
+                 roscpp sensor_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -53,8 +56,14 @@ target_link_libraries(${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core ${catk
 add_executable(evaluate_tracker src/tools/evaluate_tracker.cpp)
 target_link_libraries(evaluate_tracker ${PROJECT_NAME}_bag_evaluation)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_bag_evaluation
-  evaluate_tracker
+# The Dock action server.
+add_executable(dock_server src/ros/dock_server_node.cpp)
+target_include_directories(dock_server SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(dock_server ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(dock_server ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS dock_server ${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core
+  ${PROJECT_NAME}_nodelets evaluate_tracker
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -90,6 +99,12 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET ${PROJECT_NAME}_test_core)
     target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
   endif()
+  # Nodes: the detector nodelet and the Dock action server under rostest.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_dock_nodes test/dock_nodes.test test/test_dock_nodes.cpp)
+  target_include_directories(test_dock_nodes SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_dock_nodes ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
+  add_dependencies(test_dock_nodes ${catkin_EXPORTED_TARGETS})
   # evaluate_tracker on a bag written by the test (rosbag writes without a master).
   catkin_add_gtest(${PROJECT_NAME}_test_evaluate_tracker
     test/test_main.cpp

@@ -12,11 +12,13 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>actionlib</depend>
   <depend>cv_bridge</depend>
   <depend>eigen</depend>
   <depend>endurance_msgs</depend>
   <depend>image_transport</depend>
   <depend>libopencv-dev</depend>
+  <depend>nav_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
@@ -24,6 +26,7 @@
   <depend>sensor_msgs</depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

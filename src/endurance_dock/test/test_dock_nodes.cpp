@@ -1,0 +1,135 @@
+// Node-level test: the light detector nodelet finds the blinking light in synthetic images and
+// reports it where it was drawn; the Dock action server rejects goals it cannot run, with a
+// reason, and leaves a hover setpoint.
+
+#include <gtest/gtest.h>
+
+#include <actionlib/client/simple_action_client.h>
+#include <cv_bridge/cv_bridge.h>
+#include <endurance_msgs/DockAction.h>
+#include <endurance_msgs/LightTarget.h>
+#include <endurance_msgs/VelocitySetpoint.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "synthetic_scene.h"
+
+namespace {
+
+struct Truth {
+  bool lamp_on;
+  double u, v;
+};
+
+}  // namespace
+
+TEST(DockNodes, DetectorFindsTheBlinkingLight) {
+  ros::NodeHandle nh;
+  image_transport::ImageTransport it(nh);
+  image_transport::CameraPublisher pub = it.advertiseCamera("camera_up/image_raw", 5);
+  std::mutex mutex;
+  std::map<uint64_t, endurance_msgs::LightTarget> targets;
+  ros::Subscriber sub = nh.subscribe<endurance_msgs::LightTarget>(
+      "light_target", 100, [&](const endurance_msgs::LightTarget::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        targets[m->header.stamp.toNSec()] = *m;
+      });
+  for (int i = 0; i < 100 && (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0); ++i) {
+    ros::Duration(0.1).sleep();
+  }
+  ASSERT_GT(pub.getNumSubscribers(), 0U);
+  endurance_dock::synthetic::SceneParams sp;
+  sp.blink_hz = 1.2;
+  endurance_dock::synthetic::Scene scene(sp);
+  sensor_msgs::CameraInfo info;
+  info.width = 640;
+  info.height = 480;
+  info.K = {500.0, 0.0, 319.5, 0.0, 500.0, 239.5, 0.0, 0.0, 1.0};
+  info.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+  info.distortion_model = "plumb_bob";
+  std::map<uint64_t, Truth> truth;
+  const ros::Time t0(2000, 0);
+  const int n = 48;  // 8 s at 6 Hz of image time, sent faster than real time
+  for (int i = 0; i < n; ++i) {
+    const double t = i / 6.0;
+    const auto f = scene.render(t);
+    cv_bridge::CvImage img;
+    img.header.stamp = t0 + ros::Duration(t);
+    img.header.frame_id = "camera_up_optical_frame";
+    img.encoding = sensor_msgs::image_encodings::MONO8;
+    img.image = f.image;
+    info.header = img.header;
+    truth[img.header.stamp.toNSec()] = Truth{f.lamp_on, f.u, f.v};
+    pub.publish(*img.toImageMsg(), info);
+    ros::Duration(0.03).sleep();
+  }
+  for (int i = 0; i < 50; ++i) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (targets.size() == truth.size()) break;
+    }
+    ros::Duration(0.1).sleep();
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(targets.size(), truth.size());
+  int found_lit = 0;
+  for (const auto& kv : targets) {
+    const Truth& tr = truth.at(kv.first);
+    const auto& m = kv.second;
+    EXPECT_EQ(m.threshold, 4);
+    EXPECT_GT(m.num_candidates, 0U);
+    if (m.found && tr.lamp_on) {
+      ++found_lit;
+      EXPECT_LT(std::hypot(m.u - tr.u, m.v - tr.v), 2.0);
+      EXPECT_NEAR(m.theta_x, std::atan((m.u - 319.5) / 500.0), 1e-6);
+      EXPECT_GE(m.score, 4);
+    }
+  }
+  EXPECT_GT(found_lit, 10);
+}
+
+TEST(DockNodes, DockServerRejectsWithoutNavigationAndHovers) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::vector<endurance_msgs::VelocitySetpoint> setpoints;
+  ros::Subscriber sub = nh.subscribe<endurance_msgs::VelocitySetpoint>(
+      "cmd/velocity", 10, [&](const endurance_msgs::VelocitySetpoint::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        setpoints.push_back(*m);
+      });
+  actionlib::SimpleActionClient<endurance_msgs::DockAction> client("dock", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(20.0)));
+  for (int i = 0; i < 50 && sub.getNumPublishers() == 0; ++i) {
+    ros::Duration(0.1).sleep();
+  }
+  endurance_msgs::DockGoal goal;
+  goal.mode = endurance_msgs::DockGoal::MODE_ASCEND;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED);
+  const auto result = client.getResult();
+  EXPECT_EQ(result->outcome, endurance_msgs::DockResult::OUTCOME_REJECTED);
+  EXPECT_NE(result->message.find("nav/odom"), std::string::npos) << result->message;
+  ros::Duration(0.3).sleep();
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_FALSE(setpoints.empty());
+  EXPECT_EQ(setpoints.back().surge, 0.0);
+  EXPECT_EQ(setpoints.back().sway, 0.0);
+  EXPECT_EQ(setpoints.back().depth_mode, endurance_msgs::VelocitySetpoint::DEPTH_MODE_HOLD);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_dock_nodes");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  ros::shutdown();
+  return rc;
+}
