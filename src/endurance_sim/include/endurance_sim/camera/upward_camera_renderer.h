@@ -48,8 +48,8 @@ struct SceneSpec {
   double glare_level = 600.0;         // [grey] before attenuation (sky seen in the glass)
   int sun_spots = 4;                  // bright patches where the ice is thin
   int reflections = 3;                // small specular reflections on ice crystals
-  double distractor_min_range = 1.3;  // [m] from the axis
-  double distractor_max_range = 5.0;  // [m]
+  double distractor_min_range = 1.15;  // [m] from the axis (on the ice, outside the hole)
+  double distractor_max_range = 3.5;   // [m]
   unsigned seed = 1;
 };
 
