@@ -91,10 +91,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp
     test/test_profile_binner.cpp
     test/test_profiler.cpp
+    test/test_real_ctd.cpp
     test/test_s_curve.cpp
     test/test_spool_kinematics.cpp
   )
   target_link_libraries(test_sonde_core ${PROJECT_NAME}_core)
+  target_compile_definitions(test_sonde_core PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   add_rostest(test/export_profiles.test)

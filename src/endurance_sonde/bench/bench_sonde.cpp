@@ -50,6 +50,20 @@ void monteCarlo() {
     const CastScenario sc = randomScenario(rng, 30.0, 30.0);
     minutes += runCast(sc, profilerConfig()).duration / 60.0;
   }
+  // Harsher than the acceptance model: soft floors that return almost nothing beyond 5-20 m,
+  // so most of the descent runs on the DVL prior and the speed limit without lock.
+  constexpr int kSoftCasts = 100;
+  int soft_contacts = 0;
+  int soft_within = 0;
+  double soft_minutes = 0.0;
+  for (int i = 0; i < kSoftCasts; ++i) {
+    CastScenario sc = randomScenario(rng);
+    sc.plant.soft_bottom_range = 5.0 + 15.0 * std::uniform_real_distribution<double>(0, 1)(rng);
+    const CastReport r = runCast(sc, profilerConfig());
+    soft_contacts += r.bottom_contact ? 1 : 0;
+    soft_within += r.turned_around && std::fabs(r.true_height_at_turn - 1.0) <= 0.1 ? 1 : 0;
+    soft_minutes += r.duration / 60.0;
+  }
   std::printf("BENCH sonde_casts %d count\n", kCasts);
   std::printf("BENCH sonde_bottom_contacts %d count\n", contacts);
   std::printf("BENCH sonde_final_height_within_pct %.2f %%\n", 100.0 * within / kCasts);
@@ -59,6 +73,10 @@ void monteCarlo() {
   std::printf("BENCH sonde_final_height_error_max %.3f m\n", worst_error);
   std::printf("BENCH sonde_min_true_height %.3f m\n", min_height);
   std::printf("BENCH sonde_altimeter_missing_pct %.1f %%\n", 100.0 * miss / kCasts);
+  std::printf("BENCH sonde_soft_bottom_contacts %d count\n", soft_contacts);
+  std::printf("BENCH sonde_soft_bottom_final_height_within_pct %.2f %%\n",
+              100.0 * soft_within / kSoftCasts);
+  std::printf("BENCH sonde_soft_bottom_cast_minutes %.2f min\n", soft_minutes / kSoftCasts);
 }
 
 // One control step of the jerk-limited tracker while cruising (both constraint searches run).

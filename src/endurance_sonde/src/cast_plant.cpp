@@ -126,6 +126,10 @@ bool CastPlant::altimeterReading(double* range) {
   // The beam sees the bottom along the sonde's axis (the sonde hangs along the cable).
   const double true_range = truth_.height / std::cos(config_.cable_angle);
   if (true_range > config_.altimeter_max_range || true_range <= 0.0) miss = true;
+  // A soft (flocculent) floor returns a weak echo: beyond soft_bottom_range it is mostly lost.
+  if (config_.soft_bottom_range > 0.0 && true_range > config_.soft_bottom_range &&
+      u01_(rng_) < 0.95)
+    miss = true;
   if (miss) {
     ++altimeter_misses_;
     return false;

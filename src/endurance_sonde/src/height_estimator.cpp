@@ -46,8 +46,13 @@ std::string validateEstimatorConfig(const EstimatorConfig& c) {
       {"reacquire_count", static_cast<double>(c.reacquire_count), 2.0, 100.0},
       {"reacquire_spread", c.reacquire_spread, 1e-3, 10.0},
       {"reacquire_window", c.reacquire_window, 0.1, 100.0},
+      {"reacquire_min_span", c.reacquire_min_span, 0.0, c.reacquire_window},
+      {"reacquire_min_motion", c.reacquire_min_motion, 0.0, 10.0},
+      {"near_field_range", c.near_field_range, 0.0, 100.0},
       {"lock_timeout", c.lock_timeout, 0.01, 100.0},
       {"max_height_sigma", c.max_height_sigma, 0.01, 100.0},
+      {"max_stamp_lag", c.max_stamp_lag, 0.0, 100.0},
+      {"min_submergence", c.min_submergence, -10.0, 100.0},
   };
   for (const Check& k : checks) {
     if (!(std::isfinite(k.value) && k.value >= k.lo && k.value <= k.hi)) {
@@ -130,8 +135,17 @@ void HeightEstimator::updatePayout(double stamp, double payout, double spooler_d
   }
 }
 
+bool HeightEstimator::stale(double stamp) {
+  // A stamp well behind the filter (clock glitch, a late queue) is dropped, not replayed.
+  if (have_depth_ && stamp < stamp_ - config_.max_stamp_lag) {
+    ++stale_;
+    return true;
+  }
+  return false;
+}
+
 void HeightEstimator::updatePressure(double stamp, double depth) {
-  if (!std::isfinite(depth)) return;
+  if (!std::isfinite(depth) || !std::isfinite(stamp) || stale(stamp)) return;
   predictTo(stamp);
   updateDepth(depth, config_.pressure_sigma * config_.pressure_sigma);
   last_pressure_stamp_ = stamp;
@@ -144,6 +158,9 @@ AltimeterVerdict HeightEstimator::updateAltimeter(double stamp, double range, bo
     return AltimeterVerdict::DROPOUT;
   }
   if (!have_depth_) return AltimeterVerdict::NOT_READY;
+  if (!std::isfinite(stamp) || stale(stamp)) return AltimeterVerdict::STALE;
+  // Out of the water (or in the surface clutter) the altimeter sees nothing meaningful.
+  if (z_ < config_.min_submergence) return AltimeterVerdict::NOT_READY;
   predictTo(stamp);
   const double sigma_r = config_.altimeter_sigma + config_.altimeter_sigma_per_m * range;
   const double r_var = sigma_r * sigma_r;
@@ -175,35 +192,52 @@ AltimeterVerdict HeightEstimator::updateAltimeter(double stamp, double range, bo
     }
   }
 
-  // Out of the gate (or no bottom yet): keep it as a candidate; several mutually consistent ones
-  // mean the bottom really is elsewhere (prior off, slope) rather than a spurious echo.
-  candidates_.push_back({stamp, implied_bottom});
+  // Out of the gate (or no bottom yet): keep it as a candidate. The most recent run of mutually
+  // consistent candidates means the bottom really is elsewhere (prior off, slope) rather than a
+  // spurious echo only if it lasted long enough and the sonde moved meanwhile: an echo from
+  // something travelling with the sonde (frame, bubbles at the surface, the cable) keeps a
+  // constant range, so its implied bottom moves with the sonde and never stays consistent.
+  candidates_.push_back({stamp, implied_bottom, z_});
   while (!candidates_.empty() && stamp - candidates_.front().stamp > config_.reacquire_window)
     candidates_.pop_front();
-  while (static_cast<int>(candidates_.size()) > config_.reacquire_count) candidates_.pop_front();
-  if (static_cast<int>(candidates_.size()) >= config_.reacquire_count) {
-    double lo = candidates_.front().bottom;
-    double hi = lo;
-    double sum = 0.0;
-    for (const Candidate& c : candidates_) {
-      lo = std::min(lo, c.bottom);
-      hi = std::max(hi, c.bottom);
-      sum += c.bottom;
-    }
-    if (hi - lo <= config_.reacquire_spread) {
-      const double mean = sum / static_cast<double>(candidates_.size());
-      const double spread_var = std::pow((hi - lo) / 2.0, 2);
-      b_ = mean;
-      p_bb_ = p_zz_ + r_var + spread_var;
-      p_zb_ = p_zz_;  // b was derived from z
-      have_bottom_ = true;
-      ever_locked_ = true;
-      bottom_source_ = BottomSource::ALTIMETER;
-      last_altimeter_stamp_ = stamp;
-      candidates_.clear();
-      ++accepted_;
-      return AltimeterVerdict::REACQUIRED;
-    }
+  double lo = implied_bottom;
+  double hi = implied_bottom;
+  double z_lo = z_;
+  double z_hi = z_;
+  double sum = 0.0;
+  int n = 0;
+  double first_stamp = stamp;
+  for (auto it = candidates_.rbegin(); it != candidates_.rend(); ++it) {
+    const double new_lo = std::min(lo, it->bottom);
+    const double new_hi = std::max(hi, it->bottom);
+    if (new_hi - new_lo > config_.reacquire_spread) break;
+    lo = new_lo;
+    hi = new_hi;
+    z_lo = std::min(z_lo, it->sonde_depth);
+    z_hi = std::max(z_hi, it->sonde_depth);
+    sum += it->bottom;
+    first_stamp = it->stamp;
+    ++n;
+  }
+  const double mean = n > 0 ? sum / n : implied_bottom;
+  // Without motion only a shallower bottom beyond the near field is believed: a stationary
+  // multipath echo (twice the range) would otherwise pull the bottom deeper, the unsafe way.
+  const bool moved = z_hi - z_lo >= config_.reacquire_min_motion;
+  const bool shallower_far =
+      have_bottom_ && mean < b_ && mean - z_ - config_.altimeter_offset >= config_.near_field_range;
+  if (n >= config_.reacquire_count && stamp - first_stamp >= config_.reacquire_min_span &&
+      (moved || shallower_far)) {
+    const double spread_var = std::pow((hi - lo) / 2.0, 2);
+    b_ = mean;
+    p_bb_ = p_zz_ + r_var + spread_var;
+    p_zb_ = p_zz_;  // b was derived from z
+    have_bottom_ = true;
+    ever_locked_ = true;
+    bottom_source_ = BottomSource::ALTIMETER;
+    last_altimeter_stamp_ = stamp;
+    candidates_.clear();
+    ++accepted_;
+    return AltimeterVerdict::REACQUIRED;
   }
   ++rejected_;
   return AltimeterVerdict::REJECTED_GATE;
@@ -215,6 +249,7 @@ HeightEstimate HeightEstimator::estimate(double stamp) const {
   e.accepted_returns = accepted_;
   e.rejected_returns = rejected_;
   e.dropouts = dropouts_;
+  e.stale_measurements = stale_;
   e.bottom_source = bottom_source_;
   if (!have_depth_) return e;
   // Propagate the covariance to the query time without changing the filter.

@@ -46,6 +46,18 @@ TEST(CastSimulation, DeadAltimeterStopsHigherOnThePriorWithoutContact) {
   EXPECT_GT(r.true_height_at_turn, 0.4);
 }
 
+TEST(CastSimulation, SoftBottomLocksLateStillStopsAtOneMetre) {
+  std::mt19937 rng(5);
+  CastScenario sc = randomScenario(rng, 30.0, 35.0);
+  sc.plant.soft_bottom_range = 6.0;  // almost no echo until 6 m above the floor
+  const CastReport r = runCast(sc, profilerConfig());
+  EXPECT_EQ(r.outcome, Outcome::SUCCEEDED);
+  EXPECT_FALSE(r.bottom_contact);
+  ASSERT_TRUE(r.turned_around);
+  EXPECT_NEAR(r.true_height_at_turn, 1.0, 0.1);
+  EXPECT_GT(r.altimeter_miss_fraction, 0.6);
+}
+
 TEST(CastSimulation, PreemptMidCastRetracts) {
   std::mt19937 rng(11);
   CastScenario sc = randomScenario(rng, 25.0, 30.0);

@@ -47,6 +47,7 @@ struct CastPlantConfig {
   double altimeter_miss = 0.176;         // [-] random misses outside bursts
   double altimeter_spurious = 0.02;      // [-] spurious echo (suspended matter, the cable)
   bool altimeter_dead = false;           // never an echo (fault injection)
+  double soft_bottom_range = 0.0;        // [m] > 0: 95 % of echoes lost beyond this range
   double pressure_bias = 0.0;            // [m]
   double pressure_noise = 0.005;         // [m]
   double sample_loss = 0.01;             // [-] sonde lines lost on the cable

@@ -10,6 +10,11 @@
 //    and a bottom outside the gate is only accepted after several mutually consistent returns;
 //  * the bottom prior (vehicle depth + DVL altitude, or the known bottom depth at the grid point)
 //    initialises b with its own sigma.
+// Out-of-gate returns re-initialise the bottom only when several agree in implied bottom depth
+// for a while and the sonde moved meanwhile (a near-field echo travels with the sonde); a
+// stationary sonde only accepts a shallower bottom beyond the near field (a multipath echo at
+// twice the range would pull it deeper, the unsafe way). Returns while the sonde is not
+// submerged and measurements stamped far behind the filter are ignored (both seen in real data).
 // Between altimeter returns the bottom is coasted (slow random walk for lateral drift over a
 // sloping floor), which is what makes dropouts of any length survivable.
 #pragma once
@@ -34,7 +39,8 @@ enum class AltimeterVerdict {
   DROPOUT,        // no echo or outside the instrument's range
   REJECTED_GATE,  // inconsistent with the estimate (spurious return)
   REACQUIRED,     // consistent returns away from the estimate: bottom re-initialised on them
-  NOT_READY       // no sonde depth yet
+  NOT_READY,      // no sonde depth yet, or the sonde is not submerged
+  STALE           // stamp far behind the filter time (clock glitch)
 };
 
 struct EstimatorConfig {
@@ -55,8 +61,13 @@ struct EstimatorConfig {
   int reacquire_count = 4;                 // consistent out-of-gate returns to re-lock
   double reacquire_spread = 0.15;          // [m] their maximum spread in implied bottom depth
   double reacquire_window = 3.0;           // [s] they must fall within this time
+  double reacquire_min_span = 0.5;         // [s] ... and last at least this long
+  double reacquire_min_motion = 0.1;       // [m] ... while the sonde moved this much
+  double near_field_range = 3.0;           // [m] echoes closer may come from the sonde's frame
   double lock_timeout = 1.5;               // [s] locked while the last return is this recent
   double max_height_sigma = 0.6;           // [m] beyond this the estimate is LOST
+  double max_stamp_lag = 0.5;              // [s] older measurements are dropped as stale
+  double min_submergence = 0.2;            // [m] sonde depth below which echoes are ignored
 };
 
 std::string validateEstimatorConfig(const EstimatorConfig& config);
@@ -75,6 +86,7 @@ struct HeightEstimate {
   int accepted_returns = 0;
   int rejected_returns = 0;
   int dropouts = 0;
+  int stale_measurements = 0;
 };
 
 class HeightEstimator {
@@ -98,6 +110,7 @@ class HeightEstimator {
  private:
   void predictTo(double stamp);
   void updateDepth(double z, double variance);
+  bool stale(double stamp);
 
   EstimatorConfig config_;
   bool have_depth_ = false;
@@ -111,10 +124,11 @@ class HeightEstimator {
   double last_payout_ = 0.0;
   double last_pressure_stamp_ = -1e9;
   double last_altimeter_stamp_ = -1e9;
-  int accepted_ = 0, rejected_ = 0, dropouts_ = 0;
+  int accepted_ = 0, rejected_ = 0, dropouts_ = 0, stale_ = 0;
   struct Candidate {
     double stamp;
-    double bottom;
+    double bottom;       // [m] implied bottom depth
+    double sonde_depth;  // [m] sonde depth when it was seen
   };
   std::deque<Candidate> candidates_;
 };
