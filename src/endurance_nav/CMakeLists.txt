@@ -105,4 +105,10 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET ${PROJECT_NAME}_replay_test)
     target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_ros)
   endif()
+  # The nodelet in a manager, fed through its topics.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(nav_filter_nodelet_test test/rostest/nav_filter_nodelet.test
+    test/rostest/test_nav_filter_nodelet.cpp)
+  target_link_libraries(nav_filter_nodelet_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  add_dependencies(nav_filter_nodelet_test ${PROJECT_NAME}_nodelet)
 endif()
