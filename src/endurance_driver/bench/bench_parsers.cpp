@@ -202,6 +202,8 @@ void BM_copley(benchmark::State& st) {
 
 class BenchLineReporter : public benchmark::ConsoleReporter {
  public:
+  // No colour codes: the BENCH lines must start at column 0 for `make bench`.
+  BenchLineReporter() : benchmark::ConsoleReporter(benchmark::ConsoleReporter::OO_None) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {

@@ -24,6 +24,9 @@ const Quat kFrdFromFlu{0.0, 1.0, 0.0, 0.0};
 }  // namespace
 
 class AhrsNodelet : public DriverNodelet {
+ public:
+  ~AhrsNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "mip"; }
   std::string defaultFrameId() const override { return "imu_link"; }

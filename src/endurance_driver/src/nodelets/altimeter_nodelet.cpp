@@ -11,6 +11,9 @@
 namespace endurance_driver {
 
 class AltimeterNodelet : public DriverNodelet {
+ public:
+  ~AltimeterNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "pa500"; }
   std::string defaultFrameId() const override { return "sonde_link"; }

@@ -13,6 +13,9 @@
 namespace endurance_driver {
 
 class DepthNodelet : public DriverNodelet {
+ public:
+  ~DepthNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "paro"; }
   std::string defaultFrameId() const override { return "depth_fwd_link"; }

@@ -17,11 +17,14 @@ double checkedParam(ros::NodeHandle& pnh, const std::string& name, double fallba
   return v;
 }
 
-DriverNodelet::~DriverNodelet() {
+DriverNodelet::~DriverNodelet() { stopWorker(); }
+
+void DriverNodelet::stopWorker() {
   stop_ = true;
   if (worker_.joinable()) {
     worker_.join();
   }
+  raw_sub_.shutdown();
 }
 
 void DriverNodelet::onInit() {

@@ -19,6 +19,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
 class DvlNodelet : public DriverNodelet {
+ public:
+  ~DvlNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "pd0"; }
   std::string defaultFrameId() const override { return "dvl_link"; }

@@ -12,6 +12,9 @@
 namespace endurance_driver {
 
 class SondeNodelet : public DriverNodelet {
+ public:
+  ~SondeNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "sonde"; }
   std::string defaultFrameId() const override { return "sonde_link"; }

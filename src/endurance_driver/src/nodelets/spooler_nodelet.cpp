@@ -20,6 +20,9 @@ namespace endurance_driver {
 namespace copley = protocol::copley;
 
 class SpoolerNodelet : public DriverNodelet {
+ public:
+  ~SpoolerNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "copley"; }
   std::string defaultFrameId() const override { return "spooler_link"; }

@@ -13,6 +13,9 @@
 namespace endurance_driver {
 
 class UsblNodelet : public DriverNodelet {
+ public:
+  ~UsblNodelet() override { stopWorker(); }
+
  protected:
   std::string protocol() const override { return "psimssb"; }
   std::string defaultFrameId() const override { return "usbl_link"; }

@@ -62,6 +62,9 @@ class DriverNodelet : public nodelet::Nodelet {
   /// Extra diagnostics of the device.
   virtual void addDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& /*stat*/) {}
 
+  /// Stops and joins the worker and the reparse subscription. Every derived class calls it in
+  /// its destructor, so the worker never runs a hook of an already destroyed derived object.
+  void stopWorker();
   /// Queues bytes for the device (thread-safe); they are written and published as RawData out.
   void send(const std::string& bytes);
   /// A good frame was decoded (for rate and age diagnostics).
