@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include <cstdio>
+#include <iostream>
 #include <map>
 #include <string>
 
@@ -48,6 +48,8 @@ BENCHMARK(benchAddImu)->MinTime(1.0)->UseRealTime();
 /// Collects the measured rates and prints them as BENCH lines at the end.
 class BenchReporter : public benchmark::ConsoleReporter {
  public:
+  // No colour codes: the BENCH lines must start their line.
+  BenchReporter() : ConsoleReporter(OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& run : runs) {
@@ -59,7 +61,7 @@ class BenchReporter : public benchmark::ConsoleReporter {
     for (const auto& [name, rate] : rates_) {
       const char* label =
           name.find("benchPredict") == 0 ? "nav_predictions_per_s" : "nav_imu_updates_per_s";
-      std::printf("BENCH %s %.0f 1/s\n", label, rate);
+      std::cout << "BENCH " << label << ' ' << static_cast<long long>(rate) << " 1/s" << std::endl;
     }
   }
 
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   BenchReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::fflush(stdout);
+  std::cout << std::flush;
   reporter.print();
   benchmark::Shutdown();
   return 0;
