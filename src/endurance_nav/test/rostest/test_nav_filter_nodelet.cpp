@@ -5,20 +5,36 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
+#include <nodelet/NodeletLoad.h>
+#include <nodelet/NodeletUnload.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace endurance_nav {
 namespace {
 
 constexpr double kPace = 40.0;      // mission seconds per wall second
 constexpr double kOffset = 1000.0;  // [s] header stamps = mission time + offset
+constexpr double kKillAt = 400.0;   // [s] mission time of the nodelet restart (straight leg)
+
+/// Truth position at a header stamp (nearest recorded AHRS step).
+Eigen::Vector3d truthAt(const std::map<double, Eigen::Vector3d>& truth, double stamp) {
+  auto it = truth.lower_bound(stamp - 1e-6);
+  if (it == truth.end()) return truth.rbegin()->second;
+  return it->second;
+}
+
+double horizontalError(const nav_msgs::Odometry& o, const Eigen::Vector3d& truth) {
+  return std::hypot(o.pose.pose.position.x - truth.x(), o.pose.pose.position.y - truth.y());
+}
 
 TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   ros::NodeHandle nh;
@@ -31,6 +47,8 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
 
   std::mutex mutex;
   nav_msgs::Odometry last_odom;
+  std::vector<nav_msgs::Odometry> odom_after_restart;
+  bool restarted = false;
   std::set<int> modes;
   int odom_count = 0, accepted = 0, diagnostics = 0;
   ros::Subscriber odom_sub =
@@ -38,6 +56,7 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
         std::lock_guard<std::mutex> lock(mutex);
         last_odom = *m;
         ++odom_count;
+        if (restarted && odom_after_restart.size() < 5) odom_after_restart.push_back(*m);
       });
   ros::Subscriber status_sub = nh.subscribe<endurance_msgs::NavStatus>(
       "nav/status", 100, [&](const endurance_msgs::NavStatusConstPtr& m) {
@@ -78,8 +97,44 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   SyntheticMission mission(sc);
   const Eigen::Quaterniond q_base_imu(mounting.imu.rotation());
   const ros::WallTime start = ros::WallTime::now();
+  std::map<double, Eigen::Vector3d> truth_by_stamp;
+  nav_msgs::Odometry before_restart;
+  double resume_from = -1.0;  // [s] mission time; events before it are lost while down
   SyntheticEvent e;
   while (mission.next(&e) && ros::ok()) {
+    if (e.type == SyntheticEvent::Type::kImu) {
+      truth_by_stamp[kOffset + e.imu.stamp] = mission.truth().position;
+    }
+    if (resume_from < 0.0 && e.delivery >= kKillAt) {
+      // Kill the nav nodelet mid-mission and load it again (seed Mission 16).
+      ros::WallDuration(0.2).sleep();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        before_restart = last_odom;
+      }
+      nodelet::NodeletUnload unload;
+      unload.request.name = "/nav_filter";
+      ASSERT_TRUE(ros::service::call("/manager/unload_nodelet", unload));
+      ASSERT_TRUE(unload.response.success);
+      nodelet::NodeletLoad load;
+      load.request.name = "/nav_filter";
+      load.request.type = "endurance_nav/NavFilterNodelet";
+      ASSERT_TRUE(ros::service::call("/manager/load_nodelet", load));
+      ASSERT_TRUE(load.response.success);
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+      while (imu_pub.getNumSubscribers() == 0 && ros::WallTime::now() < until) {
+        ros::WallDuration(0.02).sleep();
+      }
+      ros::WallDuration(0.3).sleep();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        restarted = true;
+      }
+      // The sensors kept streaming while the filter was down: those messages are lost.
+      const double down = (ros::WallTime::now() - start).toSec() * kPace - e.delivery;
+      resume_from = e.delivery + std::max(down, 0.0);
+    }
+    if (resume_from > 0.0 && e.delivery < resume_from) continue;
     const ros::WallTime due = start + ros::WallDuration(e.delivery / kPace);
     const ros::WallDuration rest = due - ros::WallTime::now();  // computed once: never negative
     if (rest.toSec() > 0.0) rest.sleep();
@@ -154,6 +209,23 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   EXPECT_TRUE(modes.count(endurance_msgs::NavStatus::MODE_AIDED));
   EXPECT_TRUE(modes.count(endurance_msgs::NavStatus::MODE_INERTIAL_ONLY));
   EXPECT_GT(diagnostics, 0);
+  // Restart: the first poses after the reload jump by <= 0.5 m relative to the truth.
+  EXPECT_TRUE(modes.count(endurance_msgs::NavStatus::MODE_RESUMED));
+  ASSERT_FALSE(odom_after_restart.empty());
+  const double err_before =
+      horizontalError(before_restart, truthAt(truth_by_stamp, before_restart.header.stamp.toSec()));
+  const nav_msgs::Odometry& first_after = odom_after_restart.front();
+  const double err_after =
+      horizontalError(first_after, truthAt(truth_by_stamp, first_after.header.stamp.toSec()));
+  EXPECT_GT(first_after.header.stamp.toSec(), before_restart.header.stamp.toSec());
+  std::printf(
+      "restart: error before %.3f m, after %.3f m, %.1f s without navigation; final %.3f m\n",
+      err_before, err_after, first_after.header.stamp.toSec() - before_restart.header.stamp.toSec(),
+      err);
+  EXPECT_LT(std::abs(err_after - err_before), 0.5)
+      << "before " << err_before << " m, after " << err_after << " m, down "
+      << first_after.header.stamp.toSec() - before_restart.header.stamp.toSec() << " s";
+  EXPECT_LT(err_after, 1.5);
   EXPECT_TRUE(tf_buffer.canTransform("map", "odom", ros::Time(0)));
   EXPECT_TRUE(tf_buffer.canTransform("odom", "base_link", ros::Time(0)));
   // The periodic checkpoint is on disk and recent.
