@@ -134,6 +134,18 @@ bool CastPlant::altimeterReading(double* range) {
     ++altimeter_misses_;
     return false;
   }
+  // Clutter that travels with the sonde (a fish school, turbulence in its wake, the cable):
+  // a steady echo at a short range for a second or two, as seen in real CTD altimeter records.
+  if (t < clutter_until_) {
+    *range = clutter_range_ + 0.02 * n01_(rng_);
+    return true;
+  }
+  if (u01_(rng_) < config_.altimeter_clutter_rate && true_range > 1.0) {
+    clutter_until_ = t + 0.5 + 1.5 * u01_(rng_);
+    clutter_range_ = std::min(true_range - 0.3, 0.5 + 2.5 * u01_(rng_));
+    *range = clutter_range_;
+    return true;
+  }
   if (u01_(rng_) < config_.altimeter_spurious) {
     // Suspended matter / the sonde's own cable (short), or a second-bottom multipath (long).
     *range = u01_(rng_) < 0.75 ? true_range * (0.05 + 0.9 * u01_(rng_)) : 2.0 * true_range;

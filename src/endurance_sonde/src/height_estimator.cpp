@@ -222,7 +222,9 @@ AltimeterVerdict HeightEstimator::updateAltimeter(double stamp, double range, bo
   const double mean = n > 0 ? sum / n : implied_bottom;
   // Without motion only a shallower bottom beyond the near field is believed: a stationary
   // multipath echo (twice the range) would otherwise pull the bottom deeper, the unsafe way.
-  const bool moved = z_hi - z_lo >= config_.reacquire_min_motion;
+  // An echo travelling with the sonde has an implied bottom that moves as much as the sonde:
+  // the sonde must have moved clearly more than the candidates' spread.
+  const bool moved = z_hi - z_lo >= config_.reacquire_min_motion && z_hi - z_lo >= 2.0 * (hi - lo);
   const bool shallower_far =
       have_bottom_ && mean < b_ && mean - z_ - config_.altimeter_offset >= config_.near_field_range;
   if (n >= config_.reacquire_count && stamp - first_stamp >= config_.reacquire_min_span &&

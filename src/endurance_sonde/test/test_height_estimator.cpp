@@ -202,3 +202,50 @@ TEST(HeightEstimator, ConfigValidationNamesTheField) {
 }
 
 }  // namespace endurance_sonde
+
+namespace endurance_sonde {
+TEST(HeightEstimator, EchoTravellingWithTheSondeIsNeverTakenForTheBottom) {
+  HeightEstimator est;
+  est.setBottomPrior(0.0, 30.0, 0.5, BottomSource::DVL_ALTITUDE);
+  int reacquired = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.1 * k;
+    const double z = 5.0 + 0.25 * t;  // descending at 0.25 m/s
+    est.updatePayout(t, z - 4.7, 4.7);
+    est.updatePressure(t, z);
+    // 10 s to 14 s: a steady echo at 1.5 m (fish, wake, the cable), moving with the sonde.
+    const double range = (t >= 10.0 && t < 14.0) ? 1.5 : 30.0 - z;
+    reacquired += est.updateAltimeter(t, range) == AltimeterVerdict::REACQUIRED ? 1 : 0;
+    const HeightEstimate e = est.estimate(t);
+    if (t > 3.0) {
+      EXPECT_NEAR(e.height, 30.0 - z, 0.1) << t;
+    }
+  }
+  EXPECT_EQ(reacquired, 0);
+}
+
+TEST(HeightEstimator, StationaryMultipathNeverPullsTheBottomDeeper) {
+  HeightEstimator est;
+  est.setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.1 * k;
+    est.updatePressure(t, 10.0);
+    // First 10 s the real bottom at 10 m range, then only its double echo at 20 m.
+    est.updateAltimeter(t, t < 10.0 ? 10.0 : 20.0);
+  }
+  EXPECT_NEAR(est.estimate(60.0).bottom_depth, 20.0, 0.05);
+}
+
+TEST(HeightEstimator, StaleAndOutOfWaterMeasurementsAreIgnored) {
+  HeightEstimator est;
+  est.setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  est.updatePressure(10.0, 0.05);  // at the surface
+  EXPECT_EQ(est.updateAltimeter(10.0, 3.0), AltimeterVerdict::NOT_READY);
+  est.updatePressure(11.0, 0.1);
+  EXPECT_EQ(est.updateAltimeter(2.0, 15.0), AltimeterVerdict::STALE);  // clock went back
+  est.updatePressure(3.0, 50.0);                                       // ignored too
+  const HeightEstimate e = est.estimate(11.0);
+  EXPECT_NEAR(e.sonde_depth, 0.1, 0.05);
+  EXPECT_EQ(e.stale_measurements, 2);
+}
+}  // namespace endurance_sonde

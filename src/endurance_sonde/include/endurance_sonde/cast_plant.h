@@ -40,19 +40,20 @@ struct CastPlantConfig {
   double bottom_slope = 0.05;          // [rad] along the cable's drift direction
   double dvl_offset = 1.0;             // [m] DVL horizontally behind the spooler
   // Sensors
-  double altimeter_noise = 0.005;        // [m] + 0.1 % of range
-  double altimeter_max_range = 50.0;     // [m]
-  double altimeter_burst_max = 5.0;      // [s] longest dropout burst
-  double altimeter_burst_rate = 0.0064;  // [-] per reading: a burst starts
-  double altimeter_miss = 0.176;         // [-] random misses outside bursts
-  double altimeter_spurious = 0.02;      // [-] spurious echo (suspended matter, the cable)
-  bool altimeter_dead = false;           // never an echo (fault injection)
-  double soft_bottom_range = 0.0;        // [m] > 0: 95 % of echoes lost beyond this range
-  double pressure_bias = 0.0;            // [m]
-  double pressure_noise = 0.005;         // [m]
-  double sample_loss = 0.01;             // [-] sonde lines lost on the cable
-  double vehicle_depth_noise = 0.005;    // [m]
-  double dvl_altitude_noise = 0.05;      // [m]
+  double altimeter_noise = 0.005;         // [m] + 0.1 % of range
+  double altimeter_max_range = 50.0;      // [m]
+  double altimeter_burst_max = 5.0;       // [s] longest dropout burst
+  double altimeter_burst_rate = 0.0064;   // [-] per reading: a burst starts
+  double altimeter_miss = 0.176;          // [-] random misses outside bursts
+  double altimeter_spurious = 0.02;       // [-] spurious echo (suspended matter, the cable)
+  double altimeter_clutter_rate = 0.003;  // [-] per reading: 0.5-2 s of steady near-field echo
+  bool altimeter_dead = false;            // never an echo (fault injection)
+  double soft_bottom_range = 0.0;         // [m] > 0: 95 % of echoes lost beyond this range
+  double pressure_bias = 0.0;             // [m]
+  double pressure_noise = 0.005;          // [m]
+  double sample_loss = 0.01;              // [-] sonde lines lost on the cable
+  double vehicle_depth_noise = 0.005;     // [m]
+  double dvl_altitude_noise = 0.05;       // [m]
 };
 
 struct PlantTruth {
@@ -116,6 +117,8 @@ class CastPlant {
   bool ever_contact_ = false;
   double min_height_ = 1e9;
   double burst_until_ = -1.0;
+  double clutter_until_ = -1.0;
+  double clutter_range_ = 0.0;
   long altimeter_reads_ = 0;
   long altimeter_misses_ = 0;
   unsigned sequence_ = 0;

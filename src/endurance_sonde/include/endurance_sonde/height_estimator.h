@@ -60,9 +60,9 @@ struct EstimatorConfig {
   double gate_floor = 0.05;                // [m] minimum gate half-width
   int reacquire_count = 4;                 // consistent out-of-gate returns to re-lock
   double reacquire_spread = 0.15;          // [m] their maximum spread in implied bottom depth
-  double reacquire_window = 3.0;           // [s] they must fall within this time
+  double reacquire_window = 5.0;           // [s] they must fall within this time
   double reacquire_min_span = 0.5;         // [s] ... and last at least this long
-  double reacquire_min_motion = 0.1;       // [m] ... while the sonde moved this much
+  double reacquire_min_motion = 0.3;       // [m] ... while the sonde moved this much
   double near_field_range = 3.0;           // [m] echoes closer may come from the sonde's frame
   double lock_timeout = 1.5;               // [s] locked while the last return is this recent
   double max_height_sigma = 0.6;           // [m] beyond this the estimate is LOST
