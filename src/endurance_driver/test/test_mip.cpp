@@ -142,3 +142,35 @@ TEST(Mip, BadPacketDoesNotHideTheNextOne) {
 
 }  // namespace
 }  // namespace endurance_driver
+
+namespace endurance_driver {
+namespace {
+
+TEST(Mip, Rep145ConversionOfLevelNorthFacingSensor) {
+  // Level sensor facing north: identity attitude in NED; in ENU the FLU body faces north,
+  // i.e. yaw = +90 deg about z: q = (cos 45, 0, 0, sin 45).
+  mip::AhrsSample s;
+  s.quaternion = {1.0, 0.0, 0.0, 0.0};
+  s.gyro = {0.1, 0.2, 0.3};
+  s.accel = {0.0, 0.0, -mip::kStandardGravity};  // specific force at rest, FRD
+  const auto r = mip::toRep145(s);
+  EXPECT_NEAR(std::fabs(r.q_enu_flu[0]), M_SQRT1_2, 1e-12);
+  EXPECT_NEAR(std::fabs(r.q_enu_flu[3]), M_SQRT1_2, 1e-12);
+  EXPECT_NEAR(r.q_enu_flu[1], 0.0, 1e-12);
+  EXPECT_NEAR(r.q_enu_flu[2], 0.0, 1e-12);
+  EXPECT_GT(r.q_enu_flu[0] * r.q_enu_flu[3], 0.0);  // same sign: +90 deg, not -90
+  EXPECT_DOUBLE_EQ(r.gyro[1], -0.2);
+  EXPECT_DOUBLE_EQ(r.gyro[2], -0.3);
+  EXPECT_DOUBLE_EQ(r.accel[2], mip::kStandardGravity);  // REP-145: +g up at rest
+}
+
+TEST(Mip, Rep145ConversionOfEastFacingSensor) {
+  // Facing east: yaw 90 deg in NED (about down) -> yaw 0 in ENU.
+  mip::AhrsSample s;
+  s.quaternion = {M_SQRT1_2, 0.0, 0.0, M_SQRT1_2};
+  const auto r = mip::toRep145(s);
+  EXPECT_NEAR(std::fabs(r.q_enu_flu[0]), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace endurance_driver

@@ -407,3 +407,29 @@ TEST(Pd0, RealEnsembleWithCorruptedChecksumIsCountedAndNeighboursSurvive) {
 
 }  // namespace
 }  // namespace endurance_driver
+
+namespace endurance_driver {
+namespace {
+
+TEST(Pd0, VehicleVelocityFromShipCoordinatesIsFlu) {
+  const Decoded d = decodeFile("pd0/adcp_auv_51.pd0");
+  ASSERT_FALSE(d.ensembles.empty());
+  const auto& e = d.ensembles.front();  // bottom velocity: stbd -0.058, fwd -0.137, up 0.012
+  std::array<double, 3> v{};
+  ASSERT_TRUE(pd0::vehicleVelocityFlu(e, &v));
+  EXPECT_NEAR(v[0], 0.137, 1e-12);   // vehicle moves forward
+  EXPECT_NEAR(v[1], -0.058, 1e-12);  // and to starboard (negative left)
+  EXPECT_NEAR(v[2], -0.012, 1e-12);  // and down
+  EXPECT_NEAR(pd0::beamAngle(e, 0.0), M_PI / 6.0, 1e-12);
+  const auto dirs = pd0::beamUnitVectorsFlu(M_PI / 6.0);
+  EXPECT_NEAR(dirs[2][0], 0.5, 1e-12);   // beam 3 forward
+  EXPECT_NEAR(dirs[0][1], -0.5, 1e-12);  // beam 1 starboard
+  EXPECT_NEAR(pd0::altitude(e, M_PI / 6.0),
+              std::cos(M_PI / 6.0) * (14.23 + 14.26 + 13.69 + 14.81) / 4.0, 1e-9);
+  // Earth-coordinate ensembles give no body velocity.
+  const Decoded g = decodeFile("pd0/RDI_withBT.000");
+  EXPECT_FALSE(pd0::vehicleVelocityFlu(g.ensembles.front(), &v));
+}
+
+}  // namespace
+}  // namespace endurance_driver

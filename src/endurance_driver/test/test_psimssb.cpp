@@ -131,3 +131,18 @@ TEST(Psimssb, RoundTripAndRobustness) {
 
 }  // namespace
 }  // namespace endurance_driver
+
+namespace endurance_driver {
+namespace {
+
+TEST(Psimssb, TimeOfDayResolvesToTheNearestDay) {
+  const double midnight = protocol::unixTime(2026, 1, 10, 0, 0, 0);
+  EXPECT_DOUBLE_EQ(psimssb::resolveTimeOfDay(3600.0, midnight + 3605.0), midnight + 3600.0);
+  // Fix at 23:59:59 arriving just after midnight belongs to the previous day.
+  EXPECT_DOUBLE_EQ(psimssb::resolveTimeOfDay(86399.0, midnight + 2.0), midnight - 1.0);
+  // Fix at 00:00:01 arriving just before midnight belongs to the next day.
+  EXPECT_DOUBLE_EQ(psimssb::resolveTimeOfDay(1.0, midnight - 1.0), midnight + 1.0);
+}
+
+}  // namespace
+}  // namespace endurance_driver

@@ -3,25 +3,10 @@
 #include <sensor_msgs/Imu.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include <array>
-
 #include "endurance_driver/nodelets/driver_nodelet.h"
 #include "endurance_driver/protocol/mip.h"
 
 namespace endurance_driver {
-
-namespace {
-using Quat = std::array<double, 4>;  // w, x, y, z
-Quat multiply(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-// ENU <- NED: 180 deg about (1, 1, 0)/sqrt(2).   FRD <- FLU: 180 deg about x.
-const Quat kEnuFromNed{0.0, M_SQRT1_2, M_SQRT1_2, 0.0};
-const Quat kFrdFromFlu{0.0, 1.0, 0.0, 0.0};
-}  // namespace
 
 class AhrsNodelet : public DriverNodelet {
  public:
@@ -55,8 +40,9 @@ class AhrsNodelet : public DriverNodelet {
       // The MIP internal timestamp is relative to power-up: not a time of validity.
       msg.header.stamp = validityStamp(false, 0.0, arrival);
       msg.header.frame_id = frame_id_;
+      const protocol::mip::Rep145 r = protocol::mip::toRep145(s);
       if (s.has_quaternion) {
-        const Quat q = multiply(multiply(kEnuFromNed, s.quaternion), kFrdFromFlu);
+        const auto& q = r.q_enu_flu;
         msg.orientation.w = q[0];
         msg.orientation.x = q[1];
         msg.orientation.y = q[2];
@@ -68,10 +54,9 @@ class AhrsNodelet : public DriverNodelet {
         msg.orientation_covariance[0] = -1.0;
       }
       if (s.has_gyro) {
-        // FRD -> FLU: y and z change sign.
-        msg.angular_velocity.x = s.gyro[0];
-        msg.angular_velocity.y = -s.gyro[1];
-        msg.angular_velocity.z = -s.gyro[2];
+        msg.angular_velocity.x = r.gyro[0];
+        msg.angular_velocity.y = r.gyro[1];
+        msg.angular_velocity.z = r.gyro[2];
         for (int i : {0, 4, 8}) {
           msg.angular_velocity_covariance[i] = gyro_var_;
         }
@@ -79,9 +64,9 @@ class AhrsNodelet : public DriverNodelet {
         msg.angular_velocity_covariance[0] = -1.0;
       }
       if (s.has_accel) {
-        msg.linear_acceleration.x = s.accel[0];
-        msg.linear_acceleration.y = -s.accel[1];
-        msg.linear_acceleration.z = -s.accel[2];
+        msg.linear_acceleration.x = r.accel[0];
+        msg.linear_acceleration.y = r.accel[1];
+        msg.linear_acceleration.z = r.accel[2];
         for (int i : {0, 4, 8}) {
           msg.linear_acceleration_covariance[i] = accel_var_;
         }

@@ -62,17 +62,9 @@ class DvlNodelet : public DriverNodelet {
     msg.sound_speed = e.variable.speed_of_sound;
     msg.temperature = e.variable.temperature;
     msg.salinity = e.variable.salinity;
-    const double angle = e.fixed.beam_angle > 0 ? e.fixed.beam_angle * M_PI / 180.0
-                         : e.fixed.configBeamAngleDeg() > 0
-                             ? e.fixed.configBeamAngleDeg() * M_PI / 180.0
-                             : beam_angle_;
-    // RDI convex Janus head looking down: beam 3 forward, 4 aft, 1 starboard, 2 port.
-    const double s = std::sin(angle);
-    const double c = std::cos(angle);
-    const double dirs[4][3] = {{0, -s, -c}, {0, s, -c}, {s, 0, -c}, {-s, 0, -c}};
+    const double angle = protocol::pd0::beamAngle(e, beam_angle_);
+    const auto dirs = protocol::pd0::beamUnitVectorsFlu(angle);
     const auto& b = e.bottom_track;
-    double altitude_sum = 0.0;
-    int altitude_n = 0;
     int good = 0;
     for (int i = 0; i < 4; ++i) {
       msg.beam_unit_vec[i].x = dirs[i][0];
@@ -88,26 +80,21 @@ class DvlNodelet : public DriverNodelet {
       msg.beam_correlation[i] = b.correlation[i];
       msg.beam_amplitude[i] = b.eval_amplitude[i];
       msg.beam_percent_good[i] = b.percent_good[i];
-      if (valid) {
-        ++good;
-        altitude_sum += b.range[i] * c;
-      }
-      altitude_n += valid ? 1 : 0;
+      good += valid ? 1 : 0;
     }
     msg.num_good_beams = static_cast<std::uint8_t>(good);
     msg.three_beam_solution = e.threeBeamSolution();
-    msg.altitude = altitude_n > 0 ? altitude_sum / altitude_n : kNaN;
+    msg.altitude = protocol::pd0::altitude(e, angle);
     msg.course_gnd = kNaN;
     const bool body_frame = e.fixed.frame() == CoordinateFrame::kShip ||
                             e.fixed.frame() == CoordinateFrame::kInstrument;
-    const bool have_velocity = msg.bottom_lock && body_frame;
+    std::array<double, 3> v{};
+    const bool have_velocity = protocol::pd0::vehicleVelocityFlu(e, &v);
     msg.velocity_covar.fill(0.0);
     if (have_velocity) {
-      // RDI ship axes: 1 = starboard, 2 = forward, 3 = up, bottom velocity relative to the
-      // DVL; the vehicle moves the opposite way. FLU: x fwd, y left, z up.
-      msg.velocity.x = -b.velocity[1];
-      msg.velocity.y = b.velocity[0];
-      msg.velocity.z = -b.velocity[2];
+      msg.velocity.x = v[0];
+      msg.velocity.y = v[1];
+      msg.velocity.z = v[2];
       msg.error_velocity = b.velocity[3];
       for (int i : {0, 4, 8}) {
         msg.velocity_covar[i] = velocity_var_;

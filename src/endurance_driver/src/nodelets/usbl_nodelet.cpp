@@ -46,14 +46,7 @@ class UsblNodelet : public DriverNodelet {
     bool has_time = false;
     double t = 0.0;
     if (f.has_time) {
-      // Time of day only: take the day that puts it closest to the arrival time.
-      const double day = std::floor(arrival.toSec() / 86400.0) * 86400.0;
-      t = day + f.utc_time_of_day;
-      if (t - arrival.toSec() > 43200.0) {
-        t -= 86400.0;
-      } else if (arrival.toSec() - t > 43200.0) {
-        t += 86400.0;
-      }
+      t = protocol::psimssb::resolveTimeOfDay(f.utc_time_of_day, arrival.toSec());
       has_time = t > 0.0;
       msg.instrument_time = has_time ? ros::Time(t) : ros::Time();
     }

@@ -1,5 +1,6 @@
 #include "endurance_driver/protocol/mip.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -78,6 +79,24 @@ bool splitFields(const std::uint8_t* payload, std::size_t len, MipPacket& packet
 }
 
 }  // namespace
+
+Rep145 toRep145(const AhrsSample& s) {
+  using Quat = std::array<double, 4>;
+  auto mul = [](const Quat& a, const Quat& b) -> Quat {
+    return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+            a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+            a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+            a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+  };
+  // ENU <- NED: 180 deg about (1, 1, 0)/sqrt(2).   FRD <- FLU: 180 deg about x.
+  const Quat enu_from_ned{0.0, M_SQRT1_2, M_SQRT1_2, 0.0};
+  const Quat frd_from_flu{0.0, 1.0, 0.0, 0.0};
+  Rep145 r;
+  r.q_enu_flu = mul(mul(enu_from_ned, s.quaternion), frd_from_flu);
+  r.gyro = {s.gyro[0], -s.gyro[1], -s.gyro[2]};
+  r.accel = {s.accel[0], -s.accel[1], -s.accel[2]};
+  return r;
+}
 
 std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n) {
   std::uint8_t a = 0;

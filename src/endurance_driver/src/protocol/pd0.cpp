@@ -243,6 +243,48 @@ bool Ensemble::threeBeamSolution() const {
   return has_bottom_track && bottom_track.validBeams() == 3 && bottomLock();
 }
 
+bool vehicleVelocityFlu(const Ensemble& e, std::array<double, 3>* v) {
+  const bool body =
+      e.fixed.frame() == CoordinateFrame::kShip || e.fixed.frame() == CoordinateFrame::kInstrument;
+  if (!body || !e.bottomLock()) {
+    return false;
+  }
+  const auto& b = e.bottom_track.velocity;
+  (*v)[0] = -b[1];  // forward
+  (*v)[1] = b[0];   // left = -starboard, negated
+  (*v)[2] = -b[2];  // up
+  return true;
+}
+
+double beamAngle(const Ensemble& e, double fallback) {
+  if (e.fixed.beam_angle > 0) {
+    return e.fixed.beam_angle * M_PI / 180.0;
+  }
+  const int cfg = e.fixed.configBeamAngleDeg();
+  return cfg > 0 ? cfg * M_PI / 180.0 : fallback;
+}
+
+std::array<std::array<double, 3>, 4> beamUnitVectorsFlu(double beam_angle) {
+  const double s = std::sin(beam_angle);
+  const double c = std::cos(beam_angle);
+  return {{{0.0, -s, -c}, {0.0, s, -c}, {s, 0.0, -c}, {-s, 0.0, -c}}};
+}
+
+double altitude(const Ensemble& e, double beam_angle) {
+  if (!e.has_bottom_track) {
+    return kNaN;
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (double r : e.bottom_track.range) {
+    if (std::isfinite(r)) {
+      sum += r * std::cos(beam_angle);
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : kNaN;
+}
+
 bool decodeEnsemble(const std::uint8_t* data, std::size_t n, Ensemble& out, std::string* error) {
   auto fail = [error](const char* why) {
     if (error != nullptr) {

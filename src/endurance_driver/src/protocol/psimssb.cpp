@@ -140,6 +140,16 @@ void PsimssbParser::feed(const std::uint8_t* data, std::size_t n, std::vector<Us
   });
 }
 
+double resolveTimeOfDay(double time_of_day, double reference) {
+  double t = std::floor(reference / 86400.0) * 86400.0 + time_of_day;
+  if (t - reference > 43200.0) {
+    t -= 86400.0;
+  } else if (reference - t > 43200.0) {
+    t += 86400.0;
+  }
+  return t;
+}
+
 std::string encode(const UsblFix& fix) {
   std::string time;
   if (fix.has_time) {

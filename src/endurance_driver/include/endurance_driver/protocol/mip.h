@@ -106,6 +106,15 @@ class MipParser {
 /// known field has the wrong length.
 bool decodeAhrs(const MipPacket& packet, AhrsSample& out);
 
+/// REP-103/145 view of a sample: orientation of the FLU body in ENU, rates and specific force
+/// in FLU (the instrument's FRD axes: y and z change sign).
+struct Rep145 {
+  std::array<double, 4> q_enu_flu{1.0, 0.0, 0.0, 0.0};  ///< w, x, y, z
+  std::array<double, 3> gyro{};                         ///< [rad/s] FLU
+  std::array<double, 3> accel{};                        ///< [m/s^2] FLU, +g on z at rest level
+};
+Rep145 toRep145(const AhrsSample& s);
+
 /// Fletcher-16 as MIP defines it: returns (a << 8) | b.
 std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n);
 

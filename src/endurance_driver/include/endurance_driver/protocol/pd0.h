@@ -140,6 +140,23 @@ struct Ensemble {
   bool threeBeamSolution() const;
 };
 
+/// Vehicle velocity over the bottom in the DVL's FLU frame (x forward, y left, z up) from a
+/// ship- or instrument-coordinate ensemble: RDI ship axes are 1 = starboard, 2 = forward,
+/// 3 = up, and the bottom-track velocity is that of the bottom relative to the DVL, so the
+/// vehicle's is its negative. False (v untouched) without bottom lock or in beam/earth frames.
+bool vehicleVelocityFlu(const Ensemble& e, std::array<double, 3>* v);
+
+/// Beam angle [rad]: the ensemble's beam-angle byte, else the system configuration, else
+/// `fallback`.
+double beamAngle(const Ensemble& e, double fallback);
+
+/// Unit vectors of the four beams in the DVL's FLU frame, RDI convex Janus head looking down
+/// (beam 3 forward, 4 aft, 1 starboard, 2 port).
+std::array<std::array<double, 3>, 4> beamUnitVectorsFlu(double beam_angle);
+
+/// Mean vertical distance to the bottom [m] over beams with a detection; NaN if none.
+double altitude(const Ensemble& e, double beam_angle);
+
 /// Streaming PD0 parser: resynchronises on 0x7F7F after junk; a failed checksum drops a
 /// single byte so an ensemble starting inside the bad span is still found.
 class Pd0Parser {

@@ -60,6 +60,10 @@ class PsimssbParser {
   ParserStats stats_;
 };
 
+/// Unix time [s] of a UTC time of day [s], taking the day that puts it nearest `reference`
+/// [s since epoch] (the host's arrival time); the sentence carries no date.
+double resolveTimeOfDay(double time_of_day, double reference);
+
 /// Formats a sentence with checksum and CR LF (empty numeric fields for NaN values).
 std::string encode(const UsblFix& fix);
 
