@@ -430,6 +430,19 @@ void ProfilerRos::publishProfile(const ros::Time& now) {
 }
 
 void ProfilerRos::executeCb(const endurance_msgs::ProfileGoalConstPtr& goal) {
+  try {
+    executeCast(goal);
+  } catch (const std::exception& e) {
+    // executeCast's guard has already stopped the winch; report instead of killing the thread.
+    ROS_ERROR_STREAM(name_ << ": cast aborted by an internal error: " << e.what());
+    endurance_msgs::ProfileResult result;
+    result.outcome = endurance_msgs::ProfileResult::OUTCOME_ABORTED_FAULT;
+    result.message = std::string("internal error: ") + e.what();
+    if (server_->isActive()) server_->setAborted(result, result.message);
+  }
+}
+
+void ProfilerRos::executeCast(const endurance_msgs::ProfileGoalConstPtr& goal) {
   goal_running_ = true;
   SafeStopGuard guard([this] {
     std::lock_guard<std::mutex> lock(mutex_);

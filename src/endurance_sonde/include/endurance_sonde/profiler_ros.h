@@ -36,6 +36,7 @@ class ProfilerRos {
  private:
   bool loadParameters(ros::NodeHandle& pnh, ProfilerConfig* config, std::string* error);
   void executeCb(const endurance_msgs::ProfileGoalConstPtr& goal);
+  void executeCast(const endurance_msgs::ProfileGoalConstPtr& goal);
   bool manualCb(endurance_msgs::SpoolManual::Request& req,
                 endurance_msgs::SpoolManual::Response& res);
   void spoolerCb(const endurance_msgs::SpoolerState::ConstPtr& msg);
