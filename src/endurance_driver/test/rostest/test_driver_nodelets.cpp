@@ -62,7 +62,11 @@ class TcpDevice {
     a.sin_port = htons(static_cast<std::uint16_t>(port));
     EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
     EXPECT_EQ(::listen(fd_, 2), 0);
+    socklen_t len = sizeof(a);
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
   }
+  int port() const { return port_; }
   ~TcpDevice() {
     hangUp();
     ::close(fd_);
@@ -101,7 +105,34 @@ class TcpDevice {
  private:
   int fd_ = -1;
   int client_ = -1;
+  int port_ = -1;
 };
+
+/// Loads a nodelet into the test's manager after setting its private parameters.
+bool loadNodelet(const std::string& name, const std::string& type,
+                 const std::map<std::string, std::string>& params) {
+  for (const auto& kv : params) {
+    ros::param::set(name + "/" + kv.first, kv.second);
+  }
+  nodelet::NodeletLoad load;
+  load.request.name = name;
+  load.request.type = type;
+  return ros::service::waitForService("/manager/load_nodelet", ros::Duration(kGuard)) &&
+         ros::service::call("/manager/load_nodelet", load) && load.response.success;
+}
+
+/// A UDP port free right now (bound to port 0 and released).
+int freeUdpPort() {
+  const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof(a));
+  socklen_t len = sizeof(a);
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
 
 class Diagnostics {
  public:
@@ -164,7 +195,14 @@ TEST(DriverNodelets, DepthOverTcpReconnectsAndLosesNothingAfter) {
   Collector<geometry_msgs::PoseWithCovarianceStamped> depth(nh, "depth/fwd/depth");
   Collector<endurance_msgs::RawData> raw(nh, "raw/depth_fwd");
   Diagnostics diag(nh);
-  TcpDevice dev(45871);
+  TcpDevice dev(0);
+  ros::param::set("/depth_fwd/address", 1);
+  ASSERT_TRUE(loadNodelet("/depth_fwd", "endurance_driver/depth",
+                          {{"uri", "tcp://127.0.0.1:" + std::to_string(dev.port()) +
+                                       "?backoff_min=0.05&backoff_max=0.5"},
+                           {"topic_ns", "depth/fwd"},
+                           {"frame_id", "depth_fwd_link"},
+                           {"unit", "kPa"}}));
   ASSERT_TRUE(dev.accept());
   // On connection the driver starts continuous output: "*0100P4\r\n".
   EXPECT_EQ(dev.readLine('\n'), "*0100P4\r");
@@ -213,12 +251,15 @@ TEST(DriverNodelets, UsblOverUdpRejectsBadChecksum) {
   ros::NodeHandle nh;
   Collector<endurance_msgs::UsblFix> fixes(nh, "usbl/fix");
   Diagnostics diag(nh);
-  ros::WallDuration(0.5).sleep();
+  const int port = freeUdpPort();
+  ASSERT_TRUE(loadNodelet("/usbl", "endurance_driver/usbl",
+                          {{"uri", "udp://127.0.0.1:" + std::to_string(port)}}));
+  ros::WallDuration(1.0).sleep();  // socket bound, subscribers connected
   const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(45872);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
   const std::string body = "PSIMSSB,120000.00,B42,A,,C,H,M,-3.000,40.000,8.000,2.000,N,,";
   const std::string good =
       "$" + body + "*" +
@@ -271,7 +312,11 @@ TEST(DriverNodelets, SpoolerPollsTheDriveAndTranslatesCommands) {
   ros::NodeHandle nh;
   Collector<endurance_msgs::SpoolerState> states(nh, "spooler/state");
   ros::Publisher cmd_pub = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 1, true);
-  TcpDevice dev(45873);
+  TcpDevice dev(0);
+  ros::param::set("/spooler/counts_per_meter", 100000.0);
+  ASSERT_TRUE(loadNodelet("/spooler", "endurance_driver/spooler",
+                          {{"uri", "tcp://127.0.0.1:" + std::to_string(dev.port()) +
+                                       "?backoff_min=0.05&backoff_max=0.5"}}));
   ASSERT_TRUE(dev.accept());
   std::vector<std::string> received;
   bool sent_command = false;
