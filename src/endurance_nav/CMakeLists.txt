@@ -58,6 +58,7 @@ add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(${PROJECT_NAME}_nodelet src/ros/nav_filter_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 add_executable(nav_replay tools/nav_replay.cpp)
 target_link_libraries(nav_replay ${PROJECT_NAME}_ros)
@@ -84,6 +85,7 @@ add_executable(bench_nav_monte_carlo bench/bench_nav_monte_carlo.cpp)
 target_link_libraries(bench_nav_monte_carlo ${PROJECT_NAME}_core)
 add_executable(bench_nav_replay bench/bench_nav_replay.cpp)
 target_link_libraries(bench_nav_replay ${PROJECT_NAME}_ros)
+add_dependencies(bench_nav_replay ${catkin_EXPORTED_TARGETS})
 install(TARGETS bench_nav_monte_carlo bench_nav_replay
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -104,11 +106,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_replay_test test/test_main.cpp test/test_replay.cpp)
   if(TARGET ${PROJECT_NAME}_replay_test)
     target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_ros)
+    add_dependencies(${PROJECT_NAME}_replay_test ${catkin_EXPORTED_TARGETS})
   endif()
   # The nodelet in a manager, fed through its topics.
   find_package(rostest REQUIRED)
   add_rostest_gtest(nav_filter_nodelet_test test/rostest/nav_filter_nodelet.test
     test/rostest/test_nav_filter_nodelet.cpp)
   target_link_libraries(nav_filter_nodelet_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-  add_dependencies(nav_filter_nodelet_test ${PROJECT_NAME}_nodelet)
+  add_dependencies(nav_filter_nodelet_test ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 endif()

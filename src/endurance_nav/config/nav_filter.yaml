@@ -19,6 +19,8 @@ water:
   gravity: 9.80665                     # [m/s^2] 9.7..9.9
   surface_pressure: 101325.0           # [Pa] at the water line in the melt hole
   density: 1000.0                      # [kg/m^3] uniform column, 900..1400, unless a profile is set
+  # ts_csv: /path/to/west_lake_bonney_water.csv      # depth_m, temperature_C, salinity_PSU columns
+  extrapolate_salinity: false          # allow EOS-80 beyond 42 PSU (brines) for ts_csv
   # profile_depths: [0.0, 12.0, 20.0, 40.0]            # [m] strictly increasing
   # profile_densities: [1000.0, 1000.5, 1080.0, 1110.0]  # [kg/m^3] (fresh lens over brine)
 odom:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +57,61 @@ void checkDepths(const std::vector<Point>& profile, const char* name) {
 }
 
 }  // namespace
+
+bool readTemperatureSalinityCsv(const std::string& path,
+                                std::vector<TemperatureSalinityPoint>* profile,
+                                std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = "water column: cannot open '" + path + "'";
+    return false;
+  }
+  std::string line;
+  int depth_col = -1, t_col = -1, s_col = -1;
+  int line_number = 0;
+  profile->clear();
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (depth_col < 0) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == "depth_m") depth_col = static_cast<int>(i);
+        if (cells[i] == "temperature_C") t_col = static_cast<int>(i);
+        if (cells[i] == "salinity_PSU") s_col = static_cast<int>(i);
+      }
+      if (depth_col < 0 || t_col < 0 || s_col < 0) {
+        *error = "water column: '" + path +
+                 "' needs the columns depth_m, temperature_C and salinity_PSU in its header";
+        return false;
+      }
+      continue;
+    }
+    const auto need = static_cast<std::size_t>(std::max({depth_col, t_col, s_col}));
+    if (cells.size() <= need) {
+      *error = "water column: '" + path + "' line " + std::to_string(line_number) +
+               " has too few columns";
+      return false;
+    }
+    try {
+      profile->push_back({std::stod(cells[static_cast<std::size_t>(depth_col)]),
+                          std::stod(cells[static_cast<std::size_t>(t_col)]),
+                          std::stod(cells[static_cast<std::size_t>(s_col)])});
+    } catch (const std::exception&) {
+      *error = "water column: '" + path + "' line " + std::to_string(line_number) +
+               " has a value that is not a number";
+      return false;
+    }
+  }
+  if (profile->empty()) {
+    *error = "water column: '" + path + "' has no data rows";
+    return false;
+  }
+  return true;
+}
 
 double densityUnesco(double s, double t, double p_dbar) {
   // Fofonoff & Millard (1983), UNESCO tech. pap. mar. sci. 44, eqs. for rho(S,T,0) and K(S,T,p).
@@ -110,17 +167,19 @@ WaterColumn WaterColumn::fromDensityProfile(const std::vector<DensityPoint>& pro
 
 WaterColumn WaterColumn::fromTemperatureSalinity(
     const std::vector<TemperatureSalinityPoint>& profile, double gravity, double surface_pressure,
-    double max_depth) {
+    double max_depth, bool extrapolate_salinity) {
+  const double max_salinity = extrapolate_salinity ? 250.0 : 42.0;
   checkDepths(profile, "ts_profile");
   for (std::size_t i = 0; i < profile.size(); ++i) {
     if (!(profile[i].temperature >= -3.0 && profile[i].temperature <= 40.0)) {
       throw std::invalid_argument("water column: ts_profile[" + std::to_string(i) +
                                   "].temperature must be in [-3, 40] degC");
     }
-    if (!(profile[i].salinity >= 0.0 && profile[i].salinity <= 42.0)) {
+    if (!(profile[i].salinity >= 0.0 && profile[i].salinity <= max_salinity)) {
       throw std::invalid_argument("water column: ts_profile[" + std::to_string(i) +
-                                  "].salinity must be in [0, 42] PSU (EOS-80 range; use a "
-                                  "density profile for brines)");
+                                  "].salinity must be in [0, " + std::to_string(max_salinity) +
+                                  "] PSU (EOS-80 range is 42; enable salinity extrapolation or "
+                                  "use a density profile for brines)");
     }
   }
   WaterColumn column(1000.0, gravity, surface_pressure, max_depth);

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +56,33 @@ TEST(WaterDensity, TemperatureSalinityProfile) {
   EXPECT_NEAR(column.densityAt(0.0), densityUnesco(0.1, 0.5, 0.0), 1e-9);
   EXPECT_GT(column.densityAt(30.0), 1027.0);
   EXPECT_NEAR(column.depthFromPressure(column.pressureAtDepth(25.0)), 25.0, 1e-6);
+}
+
+TEST(WaterDensity, TemperatureSalinityCsvWithBrine) {
+  const std::string path = "/tmp/endurance_nav_ts_" + std::to_string(::getpid()) + ".csv";
+  {
+    std::ofstream out(path);
+    out << "# fresh lens over a brine\n"
+        << "depth_m,temperature_C,salinity_PSU,ph\n"
+        << "0.0,0.2,0.4,8.1\n10.0,1.0,0.9,8.1\n15.0,3.0,60.0,7.5\n40.0,4.0,145.0,7.0\n";
+  }
+  std::vector<TemperatureSalinityPoint> ts;
+  std::string error;
+  ASSERT_TRUE(readTemperatureSalinityCsv(path, &ts, &error)) << error;
+  ASSERT_EQ(ts.size(), 4u);
+  EXPECT_DOUBLE_EQ(ts[2].salinity, 60.0);
+  // 145 PSU is outside EOS-80: refused unless extrapolation is asked for.
+  EXPECT_THROW(WaterColumn::fromTemperatureSalinity(ts, 9.81, 101325.0), std::invalid_argument);
+  const auto column = WaterColumn::fromTemperatureSalinity(ts, 9.81, 101325.0, 200.0, true);
+  EXPECT_NEAR(column.densityAt(5.0), 1000.0, 1.0);
+  EXPECT_GT(column.densityAt(40.0), 1090.0);
+  {
+    std::ofstream out(path);
+    out << "depth,temp\n1,2\n";
+  }
+  EXPECT_FALSE(readTemperatureSalinityCsv(path, &ts, &error));
+  EXPECT_NE(error.find("salinity_PSU"), std::string::npos);
+  std::remove(path.c_str());
 }
 
 TEST(WaterDensity, BadProfilesNameTheField) {

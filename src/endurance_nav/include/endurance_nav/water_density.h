@@ -13,6 +13,7 @@
 // Dry Valley lakes (S > 42) use a measured density profile instead.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace endurance_nav {
@@ -32,6 +33,12 @@ struct TemperatureSalinityPoint {
   double salinity = 0.0;     // [PSU]
 };
 
+/// Reads depth/temperature/salinity columns (header names `depth_m`, `temperature_C`,
+/// `salinity_PSU`; '#' comment lines skipped) from a CSV file. False with *error naming the
+/// problem (missing column, bad number with its line).
+bool readTemperatureSalinityCsv(const std::string& path,
+                                std::vector<TemperatureSalinityPoint>* profile, std::string* error);
+
 class WaterColumn {
  public:
   /// Uniform density column (also the default: fresh water at 1000 kg/m^3).
@@ -43,10 +50,13 @@ class WaterColumn {
   static WaterColumn fromDensityProfile(const std::vector<DensityPoint>& profile, double gravity,
                                         double surface_pressure, double max_depth = 200.0);
 
-  /// Temperature/salinity profile through EOS-80.
+  /// Temperature/salinity profile through EOS-80. With `extrapolate_salinity` salinities up to
+  /// 250 PSU are accepted and EOS-80 is extrapolated beyond its 42 PSU range (an approximation
+  /// for Dry Valley brines; a measured density profile is better where one exists).
   static WaterColumn fromTemperatureSalinity(const std::vector<TemperatureSalinityPoint>& profile,
                                              double gravity, double surface_pressure,
-                                             double max_depth = 200.0);
+                                             double max_depth = 200.0,
+                                             bool extrapolate_salinity = false);
 
   /// [m] depth below the water line for an absolute pressure [Pa]; negative above the water line.
   double depthFromPressure(double absolute_pressure) const;

@@ -165,7 +165,18 @@ NavFilterConfig loadConfig(const ros::NodeHandle& pnh, Mounting* mounting, RosFr
     throw std::invalid_argument(
         "parameters ~water/profile_depths and ~water/profile_densities must have equal length");
   }
-  if (!depths.empty()) {
+  std::string ts_csv;
+  pnh.param<std::string>("water/ts_csv", ts_csv, std::string());
+  bool extrapolate = false;
+  pnh.param("water/extrapolate_salinity", extrapolate, false);
+  if (!ts_csv.empty()) {
+    std::vector<TemperatureSalinityPoint> ts;
+    std::string error;
+    if (!readTemperatureSalinityCsv(ts_csv, &ts, &error)) {
+      throw std::invalid_argument("parameter ~water/ts_csv: " + error);
+    }
+    c.water = WaterColumn::fromTemperatureSalinity(ts, gravity, surface, 200.0, extrapolate);
+  } else if (!depths.empty()) {
     std::vector<DensityPoint> profile;
     for (std::size_t i = 0; i < depths.size(); ++i) profile.push_back({depths[i], densities[i]});
     c.water = WaterColumn::fromDensityProfile(profile, gravity, surface);
