@@ -28,13 +28,20 @@ def read_ppm(path):
     return pixels.reshape(h, w, 3)
 
 
-def find_view(img, background):
-    """The 3D view is where the rviz background colour (set in the config) shows: the bounding box of
-    the rows and columns in which it covers a good share of the pixels."""
-    bg = np.all(np.abs(img.astype(int) - np.array(background)) <= 3, axis=2)
-    cols = np.where(bg.mean(axis=0) > 0.05)[0]
-    rows = np.where(bg.mean(axis=1) > 0.05)[0]
-    return (cols.min(), rows.min(), cols.max(), rows.max()) if len(cols) and len(rows) else None
+def find_view(img):
+    """The 3D view is the large block of the window that is not Qt's neutral light grey or white:
+    the rows and columns in which most pixels are scene pixels."""
+    i = img.astype(int)
+    ui = ((np.abs(i[:, :, 0] - i[:, :, 1]) <= 1) & (np.abs(i[:, :, 1] - i[:, :, 2]) <= 1)
+          & (i[:, :, 0] >= 200))
+    scene = ~ui
+    cols = np.where(scene.mean(axis=0) > 0.6)[0]
+    if not len(cols):
+        return None
+    rows = np.where(scene[:, cols.min():cols.max() + 1].mean(axis=1) > 0.6)[0]
+    if not len(rows):
+        return None
+    return (cols.min(), rows.min(), cols.max(), rows.max())
 
 
 class RvizScreenshot(unittest.TestCase):
@@ -73,7 +80,7 @@ class RvizScreenshot(unittest.TestCase):
             ppm = os.path.join(tmp, 'shot.ppm')
             subprocess.check_call(['convert', shot, ppm])
             img = read_ppm(ppm)
-        view = find_view(img, rospy.get_param('~background', [20, 30, 48]))
+        view = find_view(img)
         self.assertIsNotNone(view, 'no 3D view found in the screenshot')
         x0, y0, x1, y1 = view
         self.assertGreater(x1 - x0, 300, '3D view too small: %s' % (view,))
