@@ -135,6 +135,38 @@ TEST_F(UsblAidingTest, MultipathRunThatPassesTheGateIsRejectedAsBias) {
   EXPECT_LT(aiding.offset().norm(), 1.5);
 }
 
+TEST_F(UsblAidingTest, BearingSectorWithBiasRunsIsDistrusted) {
+  config_.sector_count = 12;  // 30 degree sectors
+  config_.sector_distrust_count = 2;
+  config_.sector_memory = 300.0;
+  UsblAiding aiding(config_);
+  aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(),
+               snapshot(0.0, Eigen::Vector3d::Zero(), 0.0));
+  // A multipath run east of the transponder (bearing ~6 degrees).
+  const auto biased =
+      run(&aiding, Eigen::Vector2d::Zero(), 30, 3.0, Eigen::Vector2d(6.0, 3.6), 150.0);
+  ASSERT_GE(countVerdict(biased, FixVerdict::kRejectedBias), 2);
+  // Clean fixes from the same bearing sector soon after are still distrusted...
+  auto fix_at = [&](const Eigen::Vector3d& p, double t) {
+    const OdomSnapshot s = snapshot(t, p, 0.0);
+    return aiding.addFix(perfectFix(config_, p, Eigen::Quaterniond::Identity(), t), s, s);
+  };
+  std::vector<FixReport> same, other;
+  for (int k = 0; k < 6; ++k) {
+    const double t = 200.0 + 3.0 * k;
+    for (const auto& r : fix_at(Eigen::Vector3d(160.0 + k, 15.0, -5.0), t)) same.push_back(r);
+  }
+  EXPECT_EQ(countVerdict(same, FixVerdict::kRejectedBias), 6);
+  // ...while fixes from another bearing (north of the transponder) are used.
+  for (int k = 0; k < 10; ++k) {
+    const double t = 230.0 + 3.0 * k;
+    for (const auto& r : fix_at(Eigen::Vector3d(5.0, 120.0 + k, -5.0), t)) other.push_back(r);
+  }
+  for (const auto& r : aiding.flush(snapshot(1e4, Eigen::Vector3d::Zero(), 0.0)))
+    other.push_back(r);
+  EXPECT_GE(countVerdict(other, FixVerdict::kAccepted), 8);
+}
+
 TEST_F(UsblAidingTest, CappedGateRejectsOffsetDespiteLargeDrift) {
   UsblAiding aiding(config_);
   // After a long DR stretch the offset covariance is (30 m)^2; the capped gate still rejects a
