@@ -255,6 +255,7 @@ struct Table {
   double misclassified_time = 0.0;  // [s]
   double sum_px = 0.0;
   int n_px = 0;
+  double mean_candidates = 0.0;  // per frame: the distractors the tracker had to reject
 };
 
 Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
@@ -272,6 +273,7 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
     ex.extract(a.frames[i], &cs);
     const Target tg = tracker.update(cs, r.stamp);
     ++t.frames;
+    t.mean_candidates += static_cast<double>(cs.size());
     seen_label = seen_label || r.labelled;
     if (seen_label && !acquired && r.in_view) {
       if (tg.found) {
@@ -299,6 +301,7 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
       ++t.n_px;
     }
   }
+  t.mean_candidates /= std::max(1, t.frames);
   if (!acquired && seen_label) {
     t.acquisition = in_view_time;  // never acquired: the whole time in view
   }
@@ -421,7 +424,8 @@ int main() {
     std::cerr << "  " << a.name << ": " << t.frames << " frames at " << a.rate
               << " Hz, acquisition " << t.acquisition << " s, drops " << t.drops
               << ", misclassified " << t.misclassified << ", mean "
-              << (t.n_px ? t.sum_px / t.n_px : 0.0) << " px\n";
+              << (t.n_px ? t.sum_px / t.n_px : 0.0) << " px, " << t.mean_candidates
+              << " candidates per frame\n";
   }
   std::printf("BENCH dock_ascents %zu count\n", evaluated);
   std::printf("BENCH dock_acquisition_s_max %.3f s\n", acq_max);

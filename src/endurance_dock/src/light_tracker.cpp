@@ -300,15 +300,16 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     t.transitions = score(ti);
   }
 
-  // Best track: the largest at or above threshold; the current target while of similar size.
+  // Best track: the highest score, ties to the larger light; the current target is kept while
+  // within one transition of the best, so that two equal blinkers do not alternate.
   const Track* best = nullptr;
   const Track* current = nullptr;
   for (const Track& t : tracks_) {
     if (!t.active || t.transitions < params_.score_threshold) {
       continue;
     }
-    if (best == nullptr || t.radius > best->radius ||
-        (t.radius == best->radius && t.transitions > best->transitions)) {
+    if (best == nullptr || t.transitions > best->transitions ||
+        (t.transitions == best->transitions && t.radius > best->radius)) {
       best = &t;
     }
     if (t.id == current_target_) {
@@ -320,7 +321,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     current_target_ = 0;
     return target;
   }
-  if (current != nullptr && (current->radius + 0.5F) * ratio >= best->radius + 0.5F) {
+  if (current != nullptr && current->transitions + 1 >= best->transitions) {
     best = current;
   }
   current_target_ = best->id;

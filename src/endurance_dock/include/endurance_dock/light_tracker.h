@@ -51,10 +51,9 @@ struct Target {
 /// gate) is hidden, not unseen, and records nothing: the glare on the lamp's glass is inside the
 /// lit lamp's disc, and would otherwise blink in anti-phase with it; it moves with that
 /// candidate while hidden. A track's
-/// score is the number of seen/unseen transitions within history_span. Among the tracks at or
-/// above score_threshold the largest light is returned (the lit lamp is the largest blinking
-/// thing in view; the glare on its dark glass blinks in anti-phase and, being small and marginal,
-/// flickers and out-scores it), staying with the current target while it is of similar size.
+/// score is the number of seen/unseen transitions within history_span; the best track at or
+/// above score_threshold (highest score, ties to the larger light, the current target kept while
+/// within one transition of the best) is returned.
 /// No allocation after construction. Not thread-safe.
 class LightTracker {
  public:
