@@ -46,10 +46,10 @@ struct SceneSpec {
   double glare_offset = 0.02;         // [m] specular glare on the dark lens, from its centre
   double glare_radius = 0.01;         // [m]
   double glare_level = 600.0;         // [grey] before attenuation (sky seen in the glass)
-  int sun_spots = 4;                  // bright patches where the ice is thin
-  int reflections = 3;                // small specular reflections on ice crystals
+  int sun_spots = 5;                  // bright patches where the ice is thin
+  int reflections = 8;                // small specular reflections on ice crystals
   double distractor_min_range = 1.15;  // [m] from the axis (on the ice, outside the hole)
-  double distractor_max_range = 3.5;   // [m]
+  double distractor_max_range = 2.5;   // [m]
   unsigned seed = 1;
 };
 
