@@ -4,7 +4,7 @@
 
 physics_rate: 200.0         # [Hz] fixed physics step, 100..2000 (and fast enough for the contact stiffness); /clock advances by 1/physics_rate
 real_time_factor: 1.0       # 1.0 = real time, 0 = as fast as the CPU allows, up to 100
-ground_truth_rate: 50.0     # [Hz] sim time, sim/ground_truth (and tf when ~publish_tf), 1..physics_rate
+ground_truth_rate: 100.0    # [Hz] sim time, sim/ground_truth (and tf when ~publish_tf), 1..physics_rate
 contacts_rate: 10.0         # [Hz] sim time, sim/contacts, 0.1..physics_rate
 start_delay: 2.0            # [s] wall clock held at the initial time so other nodes connect, 0..60
 command_timeout: 0.5        # [s] sim time; older thruster commands -> zero thrust, 0.01..10

@@ -17,6 +17,9 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
   visualization_msgs
 )
+# Device emulators reuse endurance_driver's ROS-free protocol encoders (the one cross-package
+# include DESIGN.md allows), so a protocol is written once.
+find_package(endurance_driver REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -30,7 +33,8 @@ catkin_package(
   DEPENDS EIGEN3 OpenCV
 )
 
-include_directories(include ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+include_directories(include ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS}
+  ${endurance_driver_INCLUDE_DIRS})
 
 # ROS-free core: lake world, vehicle model and dynamics, contacts, display meshes. No ROS header.
 add_library(${PROJECT_NAME}_core
@@ -52,16 +56,34 @@ target_include_directories(lake_sim PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(lake_sim ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(lake_sim ${catkin_EXPORTED_TARGETS})
 
+# ROS-free device models (error models + protocol frames) and loopback sockets.
+add_library(${PROJECT_NAME}_emulators
+  src/emulators/device_models.cpp
+  src/emulators/socket_server.cpp
+)
+if(TARGET endurance_driver_core)
+  set(ENDURANCE_DRIVER_CORE endurance_driver_core)
+else()
+  set(ENDURANCE_DRIVER_CORE ${endurance_driver_LIBRARIES})
+  list(FILTER ENDURANCE_DRIVER_CORE INCLUDE REGEX "endurance_driver_core")
+endif()
+target_link_libraries(${PROJECT_NAME}_emulators ${PROJECT_NAME}_core ${ENDURANCE_DRIVER_CORE})
+
+add_executable(device_emulators src/ros/device_emulators_node.cpp)
+target_include_directories(device_emulators PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(device_emulators ${PROJECT_NAME}_emulators ${catkin_LIBRARIES})
+add_dependencies(device_emulators ${catkin_EXPORTED_TARGETS})
+
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cmake/camera.cmake")
   include(cmake/camera.cmake)
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulators
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lake_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS device_emulators lake_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY data launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/generate_lake.py
@@ -81,6 +103,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME}_core PRIVATE
     LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_${PROJECT_NAME}_emulators test/test_main.cpp test/test_emulators.cpp)
+  target_compile_definitions(test_${PROJECT_NAME}_emulators PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_${PROJECT_NAME}_emulators ${PROJECT_NAME}_emulators)
 
   add_rostest(test/lake_sim.test)
   add_rostest(test/lake_sim_bad_world.test)

@@ -18,6 +18,7 @@
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
   <depend>roscpp</depend>
+  <depend>endurance_driver</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

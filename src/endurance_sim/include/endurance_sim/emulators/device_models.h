@@ -1,0 +1,234 @@
+#pragma once
+
+#include <endurance_driver/protocol/mip.h>
+#include <endurance_driver/protocol/paroscientific.h>
+#include <endurance_driver/protocol/pd0.h>
+#include <endurance_driver/protocol/psimssb.h>
+#include <endurance_driver/protocol/sonde.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "endurance_sim/lake_world.h"
+#include "endurance_sim/vehicle_dynamics.h"
+
+namespace endurance_sim {
+namespace emulators {
+
+// What the instruments sense: the simulator's ground truth at one instant.
+struct Truth {
+  double time = 0.0;   // [s] sim time (also the instruments' clocks: Unix epoch + time)
+  VehicleState state;  // pose in map, body velocities (FLU)
+  Eigen::Vector3d specific_force = Eigen::Vector3d(0, 0, 9.81);  // [m/s^2] base_link, a - g
+};
+
+struct AhrsConfig {
+  int port = 5101;
+  double rate = 100.0;  // [Hz]
+  Eigen::Vector3d mount = Eigen::Vector3d::Zero();
+  double heading_bias = 0.0, heading_noise = 0.0, attitude_noise = 0.0;  // [rad]
+  double gyro_noise = 0.0, gyro_bias = 0.0;                              // [rad/s]
+  double accel_noise = 0.0;                                              // [m/s^2]
+};
+
+struct DvlConfig {
+  int port = 5102;
+  double rate = 5.0;
+  Eigen::Vector3d mount = Eigen::Vector3d::Zero();
+  double beam_angle = 30.0;  // [deg]
+  double velocity_noise = 0.0, scale_factor_bias = 0.0, range_noise = 0.0;
+  double min_range = 0.7, max_range = 90.0;  // [m] altitude window of bottom track
+  double bubbles_dropout = 0.6, bubbles_velocity_noise = 0.05;
+};
+
+struct DepthSensorConfig {
+  std::string name;
+  int port = 5103;
+  int address = 1;
+  Eigen::Vector3d mount = Eigen::Vector3d::Zero();
+};
+
+struct DepthConfig {
+  double rate = 10.0;
+  double resolution = 0.006;  // [m]
+  double noise = 0.0;         // [m]
+  std::string unit = "psi";
+  std::vector<DepthSensorConfig> sensors;
+};
+
+struct UsblConfig {
+  int port = 5105;
+  Eigen::Vector3d mount = Eigen::Vector3d::Zero();
+  std::string transponder_code = "B01";
+  double period_min = 2.0, period_max = 5.0;  // [s]
+  double horizontal_sigma_base = 0.9, horizontal_sigma_factor = 0.019, vertical_sigma = 3.0;
+  double dropout = 0.0;
+  double multipath_depth = 7.0, multipath_glacier_distance = 100.0, multipath_offset = 8.0;
+  bool expected_accuracy = true;
+};
+
+struct AltimeterConfig {
+  int port = 5106;
+  double rate = 10.0;
+  double noise = 0.01, max_range = 50.0;
+  double soft_bottom_depth = 30.0, soft_bottom_dropout = 0.3;
+};
+
+struct SondeConfig {
+  int port = 5107;
+  double rate = 10.0;
+  std::string columns;
+  double offset_below_hull = 0.5;  // [m]
+  double temperature_noise = 0, conductivity_noise = 0, pressure_noise = 0, ph_noise = 0,
+         orp_noise = 0, chlorophyll_noise = 0, turbidity_noise = 0, cdom_noise = 0, light_noise = 0;
+};
+
+// config/sim_sensors.yaml.
+struct EmulatorConfig {
+  std::uint32_t seed = 1;
+  AhrsConfig ahrs;
+  DvlConfig dvl;
+  DepthConfig depth;
+  UsblConfig usbl;
+  AltimeterConfig altimeter;
+  SondeConfig sonde;
+  double disconnect_duration = 3.0;  // [s]
+  double hull_height = 1.6;          // [m] from vehicle.yaml, for the sonde's stowed depth
+
+  // Throws ConfigError naming the file, the field and the allowed range.
+  static EmulatorConfig load(const std::string& path);
+};
+
+// Named faults of issue 3, switched by the fault-injection service.
+enum class Fault : std::size_t {
+  kDvlBubbles = 0,
+  kDvlMinRange,
+  kUsblMultipath,
+  kUsblSilence,
+  kAltimeterDropout,
+  kDeviceDisconnect
+};
+constexpr std::size_t kFaultCount = 6;
+
+class FaultSet {
+ public:
+  static const std::array<const char*, kFaultCount>& names();
+  // Returns false (and a message listing the faults) for an unknown name.
+  bool set(const std::string& name, bool enable, std::string* message);
+  bool active(Fault f) const { return active_[static_cast<std::size_t>(f)]; }
+
+ private:
+  std::array<bool, kFaultCount> active_{};
+};
+
+// MIP AHRS: attitude (quaternion of the FRD sensor in NED), gyro, accel, internal time.
+class AhrsModel {
+ public:
+  AhrsModel(const AhrsConfig& config, std::uint32_t seed);
+  endurance_driver::protocol::mip::AhrsSample sample(const Truth& truth);
+  std::vector<std::uint8_t> encode(const Truth& truth) {
+    return endurance_driver::protocol::mip::encodeAhrs(sample(truth));
+  }
+
+ private:
+  AhrsConfig config_;
+  std::mt19937 rng_;
+  Eigen::Vector3d gyro_bias_;
+};
+
+// PD0 bottom-track ensembles in ship coordinates (RDI: bottom velocity relative to the DVL,
+// axes 1 starboard, 2 forward, 3 up; range = vertical range per beam).
+class DvlModel {
+ public:
+  DvlModel(const DvlConfig& config, std::uint32_t seed);
+  endurance_driver::protocol::pd0::Ensemble ping(const Truth& truth, const LakeWorld& world,
+                                                 const FaultSet& faults);
+  std::vector<std::uint8_t> encode(const Truth& truth, const LakeWorld& world,
+                                   const FaultSet& faults) {
+    return endurance_driver::protocol::pd0::encodeEnsemble(ping(truth, world, faults));
+  }
+  // Slant range [m] along a beam (unit vector in map) from a point to the bottom, by marching;
+  // infinity beyond max_range or when the beam reaches the ice first.
+  static double beamRange(const LakeWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& direction, double max_range);
+
+ private:
+  DvlConfig config_;
+  std::mt19937 rng_;
+  std::uint32_t ensemble_ = 0;
+};
+
+// Digiquartz pressure replies (P4 continuous) for one of the depth sensors.
+class DepthModel {
+ public:
+  DepthModel(const DepthConfig& config, std::size_t sensor, std::uint32_t seed);
+  endurance_driver::protocol::paro::PressureSample sample(const Truth& truth,
+                                                          const LakeWorld& world);
+  std::string encode(const Truth& truth, const LakeWorld& world);
+
+ private:
+  DepthConfig config_;
+  DepthSensorConfig sensor_;
+  endurance_driver::protocol::paro::Unit unit_;
+  std::mt19937 rng_;
+};
+
+// $PSIMSSB fixes of the transponder in the transceiver's heading-up frame.
+class UsblModel {
+ public:
+  UsblModel(const UsblConfig& config, std::uint32_t seed);
+  // True when a fix is due at `time` (every period_min..period_max s); schedules the next.
+  bool due(double time);
+  // The fix, or false for a dropout / silence. `truth_relative` receives the error-free
+  // transponder position (X starboard, Y forward, depth down) for tests.
+  bool fix(const Truth& truth, const LakeWorld& world, const FaultSet& faults,
+           endurance_driver::protocol::psimssb::UsblFix* fix,
+           Eigen::Vector3d* truth_relative = nullptr);
+  double horizontalSigma(double range) const {
+    return config_.horizontal_sigma_base + config_.horizontal_sigma_factor * range;
+  }
+
+ private:
+  UsblConfig config_;
+  std::mt19937 rng_;
+  double next_time_ = -1.0;
+};
+
+// PA500 altimeter on the sonde: range from the sonde to the bottom, or no echo.
+class AltimeterModel {
+ public:
+  AltimeterModel(const AltimeterConfig& config, std::uint32_t seed);
+  // Returns the range [m] printed (NaN = no echo) for a sonde at `sonde_position` (map).
+  double range(const Eigen::Vector3d& sonde_position, const LakeWorld& world,
+               const FaultSet& faults);
+
+ private:
+  AltimeterConfig config_;
+  std::mt19937 rng_;
+};
+
+// Sonde records: the water column at the sonde's depth plus instrument noise.
+class SondeModel {
+ public:
+  SondeModel(const SondeConfig& config, std::uint32_t seed);
+  endurance_driver::protocol::sonde::SondeSample sample(double time,
+                                                        const Eigen::Vector3d& sonde_position,
+                                                        const LakeWorld& world);
+  std::string encode(double time, const Eigen::Vector3d& sonde_position, const LakeWorld& world);
+  const endurance_driver::protocol::sonde::SondeFormat& format() const { return format_; }
+
+ private:
+  SondeConfig config_;
+  endurance_driver::protocol::sonde::SondeFormat format_;
+  std::mt19937 rng_;
+};
+
+// Where the stowed sonde hangs: below the hull bottom, under base_link.
+Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset);
+
+}  // namespace emulators
+}  // namespace endurance_sim

@@ -1,0 +1,250 @@
+// device_emulators: the simulated instruments. Each device serves its real protocol on
+// 127.0.0.1 (TCP, or UDP for the USBL) at its real rate, computed from sim/ground_truth plus the
+// error models of config/sim_sensors.yaml; the drivers of endurance_driver connect to them
+// exactly as to the vehicle's ports. Faults are switched by the sim/set_fault service.
+#include <endurance_driver/protocol/pa500.h>
+#include <endurance_msgs/SetFault.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "endurance_sim/config_error.h"
+#include "endurance_sim/emulators/device_models.h"
+#include "endurance_sim/emulators/socket_server.h"
+#include "endurance_sim/vehicle_model.h"
+
+namespace endurance_sim {
+namespace emulators {
+
+class DeviceEmulatorsRos {
+ public:
+  DeviceEmulatorsRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
+
+  bool init() {
+    try {
+      const std::string world_file = required("world_file", "a path to the lake world YAML");
+      const std::string vehicle_file = required("vehicle_file", "a path to vehicle.yaml");
+      const std::string sensors_file = required("sensors_file", "a path to sim_sensors.yaml");
+      world_ = std::make_shared<const LakeWorld>(LakeWorld::load(world_file));
+      config_ = EmulatorConfig::load(sensors_file);
+      config_.hull_height = VehicleModel::load(vehicle_file).hull_height;
+    } catch (const ConfigError& e) {
+      ROS_FATAL("device_emulators: %s", e.what());
+      return false;
+    }
+    const std::uint32_t seed = config_.seed;
+    ahrs_ = std::make_unique<AhrsModel>(config_.ahrs, seed + 1);
+    dvl_ = std::make_unique<DvlModel>(config_.dvl, seed + 2);
+    usbl_ = std::make_unique<UsblModel>(config_.usbl, seed + 3);
+    altimeter_ = std::make_unique<AltimeterModel>(config_.altimeter, seed + 4);
+    sonde_ = std::make_unique<SondeModel>(config_.sonde, seed + 5);
+    for (std::size_t i = 0; i < config_.depth.sensors.size(); ++i) {
+      depth_.push_back(std::make_unique<DepthModel>(config_.depth, i, seed + 10 + i));
+      depth_servers_.push_back(std::make_unique<TcpServer>(config_.depth.sensors[i].port));
+    }
+    ahrs_server_ = std::make_unique<TcpServer>(config_.ahrs.port);
+    dvl_server_ = std::make_unique<TcpServer>(config_.dvl.port);
+    altimeter_server_ = std::make_unique<TcpServer>(config_.altimeter.port);
+    sonde_server_ = std::make_unique<TcpServer>(config_.sonde.port);
+    usbl_sender_ = std::make_unique<UdpSender>(config_.usbl.port);
+    std::string error;
+    if (!openAll(&error) || !usbl_sender_->open(&error)) {
+      ROS_FATAL("device_emulators: cannot serve %s", error.c_str());
+      return false;
+    }
+
+    truth_sub_ = nh_.subscribe("sim/ground_truth", 20, &DeviceEmulatorsRos::onTruth, this,
+                               ros::TransportHints().tcpNoDelay());
+    fault_srv_ = nh_.advertiseService("sim/set_fault", &DeviceEmulatorsRos::onSetFault, this);
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.ahrs.rate),
+                                      [this](const ros::TimerEvent&) { sendAhrs(); }));
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.dvl.rate),
+                                      [this](const ros::TimerEvent&) { sendDvl(); }));
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.depth.rate),
+                                      [this](const ros::TimerEvent&) { sendDepth(); }));
+    timers_.push_back(
+        nh_.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { sendUsbl(); }));
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.altimeter.rate),
+                                      [this](const ros::TimerEvent&) { sendAltimeter(); }));
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.sonde.rate),
+                                      [this](const ros::TimerEvent&) { sendSonde(); }));
+    // Connections are made in wall time, whatever the sim's real-time factor.
+    poll_timer_ = nh_.createWallTimer(ros::WallDuration(0.02),
+                                      [this](const ros::WallTimerEvent&) { pollAll(); });
+    ROS_INFO(
+        "device_emulators: AHRS tcp:%d DVL tcp:%d depth tcp:%d,%d USBL udp:%d altimeter "
+        "tcp:%d sonde tcp:%d on 127.0.0.1",
+        config_.ahrs.port, config_.dvl.port, config_.depth.sensors[0].port,
+        config_.depth.sensors.size() > 1 ? config_.depth.sensors[1].port : -1, config_.usbl.port,
+        config_.altimeter.port, config_.sonde.port);
+    return true;
+  }
+
+ private:
+  std::string required(const std::string& name, const std::string& expected) {
+    std::string value;
+    if (!pnh_.getParam(name, value) || value.empty()) {
+      throw ConfigError("parameter '" + pnh_.resolveName(name) + "' is missing: expected " +
+                        expected);
+    }
+    return value;
+  }
+
+  std::vector<TcpServer*> servers() {
+    std::vector<TcpServer*> s = {ahrs_server_.get(), dvl_server_.get(), altimeter_server_.get(),
+                                 sonde_server_.get()};
+    for (auto& d : depth_servers_) {
+      s.push_back(d.get());
+    }
+    return s;
+  }
+
+  bool openAll(std::string* error) {
+    for (TcpServer* s : servers()) {
+      if (!s->open(error)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void pollAll() {
+    if (faults_.active(Fault::kDeviceDisconnect) && ros::Time::now() >= reconnect_time_) {
+      // The outage is over: the devices come back and the drivers may reconnect.
+      faults_.set("device_disconnect", false, nullptr);
+      std::string error;
+      if (!openAll(&error)) {
+        ROS_ERROR("device_emulators: cannot reopen %s", error.c_str());
+      }
+    }
+    for (TcpServer* s : servers()) {
+      s->poll();  // commands from the drivers (Paro P4, MIP resume) are accepted and ignored
+    }
+  }
+
+  void onTruth(const nav_msgs::Odometry::ConstPtr& msg) {
+    Truth t;
+    t.time = msg->header.stamp.toSec();
+    const auto& p = msg->pose.pose;
+    t.state.position = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+    t.state.orientation =
+        Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
+            .normalized();
+    const auto& v = msg->twist.twist;
+    t.state.linear_velocity = Eigen::Vector3d(v.linear.x, v.linear.y, v.linear.z);
+    t.state.angular_velocity = Eigen::Vector3d(v.angular.x, v.angular.y, v.angular.z);
+    // Specific force in base_link: body acceleration (finite difference of the body velocity
+    // plus the transport term) minus gravity.
+    Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+    if (have_truth_ && t.time > truth_.time) {
+      accel = (t.state.linear_velocity - truth_.state.linear_velocity) / (t.time - truth_.time) +
+              t.state.angular_velocity.cross(t.state.linear_velocity);
+    }
+    t.specific_force =
+        accel + t.state.orientation.inverse() * Eigen::Vector3d(0, 0, world_->gravity());
+    truth_ = t;
+    have_truth_ = true;
+  }
+
+  bool disconnected() const { return faults_.active(Fault::kDeviceDisconnect); }
+
+  Truth now() const {
+    Truth t = truth_;
+    t.time = ros::Time::now().toSec();  // the timer's instant; the pose is the latest truth
+    return t;
+  }
+
+  void sendAhrs() {
+    if (have_truth_ && !disconnected()) {
+      ahrs_server_->send(ahrs_->encode(now()));
+    }
+  }
+  void sendDvl() {
+    if (have_truth_ && !disconnected()) {
+      dvl_server_->send(dvl_->encode(now(), *world_, faults_));
+    }
+  }
+  void sendDepth() {
+    if (have_truth_ && !disconnected()) {
+      for (std::size_t i = 0; i < depth_.size(); ++i) {
+        depth_servers_[i]->send(depth_[i]->encode(now(), *world_));
+      }
+    }
+  }
+  void sendUsbl() {
+    const Truth t = now();
+    if (!have_truth_ || !usbl_->due(t.time)) {
+      return;
+    }
+    endurance_driver::protocol::psimssb::UsblFix fix;
+    if (usbl_->fix(t, *world_, faults_, &fix)) {
+      usbl_sender_->send(endurance_driver::protocol::psimssb::encode(fix));
+    }
+  }
+  Eigen::Vector3d sondeAt() const {
+    return sondePosition(truth_.state, config_.hull_height, config_.sonde.offset_below_hull);
+  }
+  void sendAltimeter() {
+    if (have_truth_ && !disconnected()) {
+      altimeter_server_->send(endurance_driver::protocol::pa500::encode(
+          altimeter_->range(sondeAt(), *world_, faults_)));
+    }
+  }
+  void sendSonde() {
+    if (have_truth_ && !disconnected()) {
+      sonde_server_->send(sonde_->encode(now().time, sondeAt(), *world_));
+    }
+  }
+
+  bool onSetFault(endurance_msgs::SetFault::Request& req, endurance_msgs::SetFault::Response& res) {
+    res.success = faults_.set(req.name, req.enable, &res.message);
+    if (res.success && req.name == "device_disconnect" && req.enable) {
+      for (TcpServer* s : servers()) {
+        s->close();
+      }
+      reconnect_time_ = ros::Time::now() + ros::Duration(config_.disconnect_duration);
+      res.message += " for " + std::to_string(config_.disconnect_duration) + " s";
+    }
+    ROS_INFO("device_emulators: %s", res.message.c_str());
+    return true;
+  }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  ros::Subscriber truth_sub_;
+  ros::ServiceServer fault_srv_;
+  std::vector<ros::Timer> timers_;
+  ros::WallTimer poll_timer_;
+  std::shared_ptr<const LakeWorld> world_;
+  EmulatorConfig config_;
+  FaultSet faults_;
+  ros::Time reconnect_time_;
+  Truth truth_;
+  bool have_truth_ = false;
+  std::unique_ptr<AhrsModel> ahrs_;
+  std::unique_ptr<DvlModel> dvl_;
+  std::unique_ptr<UsblModel> usbl_;
+  std::unique_ptr<AltimeterModel> altimeter_;
+  std::unique_ptr<SondeModel> sonde_;
+  std::vector<std::unique_ptr<DepthModel>> depth_;
+  std::unique_ptr<TcpServer> ahrs_server_, dvl_server_, altimeter_server_, sonde_server_;
+  std::vector<std::unique_ptr<TcpServer>> depth_servers_;
+  std::unique_ptr<UdpSender> usbl_sender_;
+};
+
+}  // namespace emulators
+}  // namespace endurance_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "device_emulators");
+  endurance_sim::emulators::DeviceEmulatorsRos node(ros::NodeHandle(), ros::NodeHandle("~"));
+  if (!node.init()) {
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}

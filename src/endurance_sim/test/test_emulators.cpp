@@ -1,0 +1,358 @@
+#include <arpa/inet.h>
+#include <endurance_driver/protocol/mip.h>
+#include <endurance_driver/protocol/pa500.h>
+#include <endurance_driver/protocol/paroscientific.h>
+#include <endurance_driver/protocol/pd0.h>
+#include <endurance_driver/protocol/psimssb.h>
+#include <endurance_driver/protocol/sonde.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "endurance_sim/config_error.h"
+#include "endurance_sim/emulators/device_models.h"
+#include "endurance_sim/emulators/socket_server.h"
+#include "test_helpers.h"
+
+namespace endurance_sim {
+namespace emulators {
+namespace {
+
+namespace proto = endurance_driver::protocol;
+using test::lake;
+
+EmulatorConfig config() { return EmulatorConfig::load(test::configDir() + "/sim_sensors.yaml"); }
+
+Truth truthAt(double x, double y, double z, double yaw, double u = 0.0) {
+  Truth t;
+  t.time = 1234.5;
+  t.state.position = Eigen::Vector3d(x, y, z);
+  t.state.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  t.state.linear_velocity = Eigen::Vector3d(u, 0.0, 0.0);
+  t.specific_force = Eigen::Vector3d(0, 0, 9.81);
+  return t;
+}
+
+double meanOf(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+double stdOf(const std::vector<double>& v) {
+  const double m = meanOf(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+TEST(EmulatorConfig, LoadsAndValidates) {
+  const EmulatorConfig c = config();
+  EXPECT_EQ(c.depth.sensors.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.ahrs.rate, 100.0);
+  EXPECT_DOUBLE_EQ(c.depth.resolution, 0.006);
+  EXPECT_DOUBLE_EQ(c.usbl.horizontal_sigma_base, 0.9);
+  EXPECT_DOUBLE_EQ(c.usbl.horizontal_sigma_factor, 0.019);
+  // A broken copy: the DVL port is a word.
+  const std::string bad = "/tmp/endurance_sim_bad_sensors.yaml";
+  std::ifstream in(test::configDir() + "/sim_sensors.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("port: 5102");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, "port: five");
+  std::ofstream(bad) << text;
+  try {
+    EmulatorConfig::load(bad);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'dvl.port'"), std::string::npos) << m;
+    EXPECT_NE(m.find("got 'five'"), std::string::npos) << m;
+  }
+  std::remove(bad.c_str());
+}
+
+TEST(Faults, NamedFaultsSwitchAndUnknownNamesAreListed) {
+  FaultSet f;
+  std::string msg;
+  EXPECT_TRUE(f.set("dvl_bubbles", true, &msg));
+  EXPECT_TRUE(f.active(Fault::kDvlBubbles));
+  EXPECT_TRUE(f.set("dvl_bubbles", false, &msg));
+  EXPECT_FALSE(f.active(Fault::kDvlBubbles));
+  EXPECT_FALSE(f.set("kraken", true, &msg));
+  for (const char* name : FaultSet::names()) {
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+  }
+}
+
+TEST(Ahrs, MipAttitudeDecodesBackToTheTruthPlusHeadingBias) {
+  AhrsConfig c = config().ahrs;
+  c.heading_noise = c.attitude_noise = c.gyro_noise = c.accel_noise = c.gyro_bias = 0.0;
+  AhrsModel model(c, 7);
+  Truth t = truthAt(10.0, 20.0, -5.0, 0.7);
+  t.state.orientation = t.state.orientation * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY());
+  t.state.angular_velocity = Eigen::Vector3d(0.01, -0.02, 0.05);
+  const std::vector<std::uint8_t> bytes = model.encode(t);
+  proto::mip::MipParser parser;
+  proto::mip::MipParser::Output out;
+  parser.feed(bytes.data(), bytes.size(), out);
+  ASSERT_EQ(out.ahrs.size(), 1u);
+  const auto& s = out.ahrs[0];
+  ASSERT_TRUE(s.has_quaternion && s.has_gyro && s.has_accel && s.has_internal_time);
+  // Back to ENU/FLU the way a REP-103 driver does it.
+  Eigen::Matrix3d ned_from_enu;
+  ned_from_enu << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  const Eigen::Matrix3d frd = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  const Eigen::Quaterniond q_ned(s.quaternion[0], s.quaternion[1], s.quaternion[2],
+                                 s.quaternion[3]);
+  const Eigen::Quaterniond q_enu(ned_from_enu.transpose() * q_ned.toRotationMatrix() * frd);
+  const Eigen::Quaterniond expected =
+      Eigen::AngleAxisd(c.heading_bias, Eigen::Vector3d::UnitZ()) * t.state.orientation;
+  EXPECT_LT(q_enu.angularDistance(expected), 1e-6);
+  EXPECT_NEAR(s.gyro[0], 0.01, 1e-6);
+  EXPECT_NEAR(s.gyro[1], 0.02, 1e-6);  // FRD: y and z flip
+  EXPECT_NEAR(s.gyro[2], -0.05, 1e-6);
+  EXPECT_NEAR(s.accel[2], -9.81, 1e-4);  // at rest the accelerometer reads 1 g up
+  EXPECT_NEAR(s.internal_time, 1234.5, 1e-4);
+}
+
+TEST(Dvl, BottomTrackVelocityAndRangesFromTheBathymetry) {
+  DvlConfig c = config().dvl;
+  DvlModel model(c, 11);
+  FaultSet faults;
+  const Truth t = truthAt(300.0, -100.0, -20.0, 0.3, 0.5);
+  std::vector<double> vx;
+  proto::pd0::Pd0Parser parser;
+  for (int i = 0; i < 200; ++i) {
+    const std::vector<std::uint8_t> bytes = model.encode(t, *lake(), faults);
+    std::vector<proto::pd0::Ensemble> out;
+    parser.feed(bytes.data(), bytes.size(), out);
+    ASSERT_EQ(out.size(), 1u);
+    const auto& e = out[0];
+    ASSERT_TRUE(e.bottomLock());
+    EXPECT_EQ(e.fixed.frame(), proto::pd0::CoordinateFrame::kShip);
+    vx.push_back(-e.bottom_track.velocity[1]);  // RDI: bottom relative to the DVL
+    if (i == 0) {
+      // Vertical range per beam ~ altitude of the transducer over the (gently sloping) bottom.
+      const Eigen::Vector3d dvl = t.state.position + t.state.orientation * c.mount;
+      const double altitude = dvl.z() - lake()->bottomZ(dvl.x(), dvl.y());
+      for (int b = 0; b < 4; ++b) {
+        EXPECT_NEAR(e.bottom_track.range[b], altitude, 0.1 * altitude);
+      }
+      EXPECT_NEAR(e.variable.transducer_depth, 20.86, 0.1);
+      EXPECT_NEAR(e.variable.heading, M_PI / 2 - 0.3, 1e-3);
+      EXPECT_GT(e.variable.speed_of_sound, 1400.0);
+    }
+  }
+  EXPECT_NEAR(meanOf(vx), 0.5 * (1.0 + c.scale_factor_bias), 4.0 * c.velocity_noise / 14.0);
+  EXPECT_NEAR(stdOf(vx), c.velocity_noise, 0.3 * c.velocity_noise);
+}
+
+TEST(Dvl, LosesLockOutOfRangeTooCloseAndUnderFaults) {
+  DvlConfig c = config().dvl;
+  FaultSet faults;
+  auto lock = [&](const DvlConfig& cfg, const Truth& t, const FaultSet& f) {
+    DvlModel m(cfg, 3);
+    return m.ping(t, *lake(), f).bottomLock();
+  };
+  const double depth = lake()->depthAt(300.0, -100.0);
+  EXPECT_TRUE(lock(c, truthAt(300.0, -100.0, -20.0, 0.0), faults));
+  // Minimum range: sitting 0.3 m above the bottom (transducer 0.86 m below base_link).
+  EXPECT_FALSE(lock(c, truthAt(300.0, -100.0, -depth + 1.16, 0.0), faults));
+  DvlConfig short_range = c;
+  short_range.max_range = 10.0;
+  EXPECT_FALSE(lock(short_range, truthAt(300.0, -100.0, -5.0, 0.0), faults));
+  faults.set("dvl_min_range", true, nullptr);
+  EXPECT_FALSE(lock(c, truthAt(300.0, -100.0, -20.0, 0.0), faults));
+  faults.set("dvl_min_range", false, nullptr);
+  faults.set("dvl_bubbles", true, nullptr);
+  DvlModel m(c, 5);
+  int locked = 0;
+  for (int i = 0; i < 400; ++i) {
+    locked += m.ping(truthAt(300.0, -100.0, -20.0, 0.0), *lake(), faults).bottomLock() ? 1 : 0;
+  }
+  EXPECT_NEAR(locked / 400.0, 1.0 - c.bubbles_dropout, 0.08);
+}
+
+TEST(Depth, DigiquartzPressureHasSixMillimetreResolution) {
+  const EmulatorConfig c = config();
+  DepthConfig d = c.depth;
+  d.noise = 0.0;
+  DepthModel model(d, 0, 1);
+  proto::paro::ParoParser parser(*proto::paro::unitFromName(d.unit), d.sensors[0].address);
+  std::vector<double> pressures;
+  for (int i = 0; i < 60; ++i) {
+    const Truth t = truthAt(5.0, 0.0, -5.0 - 0.001 * i, 0.0);  // 1 mm steps
+    const std::string line = model.encode(t, *lake());
+    std::vector<proto::paro::PressureSample> out;
+    parser.feed(reinterpret_cast<const std::uint8_t*>(line.data()), line.size(), out);
+    ASSERT_EQ(out.size(), 1u) << line;
+    pressures.push_back(out[0].pressure);
+  }
+  const WaterProperties w = lake()->waterAt(5.3);
+  const double step = 1000.0 * lake()->gravity() * d.resolution;
+  int changes = 0;
+  for (std::size_t i = 1; i < pressures.size(); ++i) {
+    const double dp = pressures[i] - pressures[i - 1];
+    if (std::abs(dp) > 1.0) {  // [Pa]; the printed 1e-6 psi is 0.007 Pa
+      ++changes;
+      EXPECT_NEAR(dp, step, 0.02 * step);  // one resolution step at a time
+    }
+  }
+  EXPECT_NEAR(changes, 10, 1);  // 59 mm of descent in 6 mm steps
+  // Absolute: the sensor 0.3 m below base_link at 5.3 m.
+  EXPECT_NEAR(pressures[0], w.pressure, step);
+}
+
+TEST(Usbl, HorizontalErrorGrowsWithRangeAsTheSeedReports) {
+  UsblConfig c = config().usbl;
+  c.dropout = 0.0;
+  UsblModel model(c, 99);
+  FaultSet faults;
+  const Truth t = truthAt(400.0, 250.0, -5.0, 1.0);  // deep water, far from the glacier
+  std::vector<double> ex, ey;
+  double range = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    proto::psimssb::UsblFix fix;
+    Eigen::Vector3d truth_rel;
+    ASSERT_TRUE(model.fix(t, *lake(), faults, &fix, &truth_rel));
+    ex.push_back(fix.x - truth_rel.x());
+    ey.push_back(fix.y - truth_rel.y());
+    range = truth_rel.norm();
+    if (i == 0) {
+      // The sentence parses back with a good checksum.
+      const std::string s = proto::psimssb::encode(fix);
+      bool checksum_bad = true;
+      const auto parsed =
+          proto::psimssb::PsimssbParser::parseSentence(s.substr(0, s.size() - 2), &checksum_bad);
+      ASSERT_TRUE(parsed.has_value()) << s;
+      EXPECT_FALSE(checksum_bad);
+      EXPECT_NEAR(parsed->x, fix.x, 0.01);
+      EXPECT_EQ(parsed->orientation, 'H');
+    }
+  }
+  const double sigma = c.horizontal_sigma_base + c.horizontal_sigma_factor * range;
+  EXPECT_GT(range, 400.0);
+  EXPECT_NEAR(stdOf(ex), sigma, 0.05 * sigma);
+  EXPECT_NEAR(stdOf(ey), sigma, 0.05 * sigma);
+  EXPECT_NEAR(meanOf(ex), 0.0, 0.1 * sigma);
+  // Silence: no fix at all; dropouts at the configured rate; fixes every 2-5 s.
+  faults.set("usbl_silence", true, nullptr);
+  proto::psimssb::UsblFix fix;
+  EXPECT_FALSE(model.fix(t, *lake(), faults, &fix));
+  UsblModel timing(config().usbl, 5);
+  std::vector<double> times;
+  for (double time = 0.0; time < 600.0; time += 0.1) {
+    if (timing.due(time)) times.push_back(time);
+  }
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    EXPECT_GE(times[i] - times[i - 1], 2.0 - 0.11);
+    EXPECT_LE(times[i] - times[i - 1], 5.0 + 0.11);
+  }
+}
+
+TEST(Usbl, MultipathNearTheGlacierFaceOffsetsTheFix) {
+  UsblConfig c = config().usbl;
+  c.dropout = 0.0;
+  UsblModel model(c, 3);
+  FaultSet faults;
+  const Truth far = truthAt(400.0, 250.0, -5.0, 0.0);
+  const Truth near = truthAt(-1200.0, 0.0, -5.0, M_PI);  // facing the face, 40 m off
+  auto meanError = [&](const Truth& t) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int i = 0; i < 400; ++i) {
+      proto::psimssb::UsblFix fix;
+      Eigen::Vector3d rel;
+      model.fix(t, *lake(), faults, &fix, &rel);
+      sum += Eigen::Vector2d(fix.x - rel.x(), fix.y - rel.y());
+    }
+    return sum / 400.0;
+  };
+  EXPECT_LT(meanError(far).norm(), 1.5);
+  // Facing west, the wall is ahead: the fix is pulled forward (+Y) by ~multipath_offset.
+  const Eigen::Vector2d e = meanError(near);
+  EXPECT_NEAR(e.y(), c.multipath_offset, 3.0);
+}
+
+TEST(Altimeter, RangeToTheBottomAndDropouts) {
+  const EmulatorConfig c = config();
+  AltimeterModel model(c.altimeter, 2);
+  FaultSet faults;
+  const Eigen::Vector3d sonde(300.0, -100.0, -20.0);
+  const double expected = sonde.z() - lake()->bottomZ(sonde.x(), sonde.y());
+  const double depth = lake()->depthAt(sonde.x(), sonde.y());
+  int echoes = 0;
+  for (int i = 0; i < 500; ++i) {
+    const double r = model.range(sonde, *lake(), faults);
+    if (std::isfinite(r)) {
+      ++echoes;
+      EXPECT_NEAR(r, expected, 5.0 * c.altimeter.noise);
+      // PA500 round trip.
+      const std::string line = proto::pa500::encode(r);
+      proto::pa500::Pa500Parser parser;
+      std::vector<proto::pa500::RangeSample> out;
+      parser.feed(reinterpret_cast<const std::uint8_t*>(line.data()), line.size(), out);
+      ASSERT_EQ(out.size(), 1u);
+      EXPECT_NEAR(out[0].range, r, 1e-3);
+    }
+  }
+  const double p_drop =
+      depth > c.altimeter.soft_bottom_depth ? c.altimeter.soft_bottom_dropout : 0.0;
+  EXPECT_NEAR(echoes / 500.0, 1.0 - p_drop, 0.07);
+  faults.set("altimeter_dropout", true, nullptr);
+  EXPECT_TRUE(std::isnan(model.range(sonde, *lake(), faults)));
+}
+
+TEST(Sonde, RecordsTheWaterColumnAtTheSondeDepth) {
+  const EmulatorConfig c = config();
+  SondeModel model(c.sonde, 4);
+  const VehicleState vehicle = truthAt(5.0, 0.0, -11.0, 0.0).state;
+  const Eigen::Vector3d at = sondePosition(vehicle, 1.6, c.sonde.offset_below_hull);
+  EXPECT_NEAR(at.z(), -12.3, 1e-9);
+  const std::string line = model.encode(100.0, at, *lake());
+  proto::sonde::SondeParser parser(model.format());
+  std::vector<proto::sonde::SondeSample> out;
+  parser.feed(reinterpret_cast<const std::uint8_t*>(line.data()), line.size(), out);
+  ASSERT_EQ(out.size(), 1u) << line;
+  const WaterProperties w = lake()->waterAt(12.3);
+  EXPECT_NEAR(out[0].depth, 12.3, 1e-3);
+  EXPECT_NEAR(out[0].temperature, w.temperature, 5.0 * c.sonde.temperature_noise + 1e-3);
+  EXPECT_NEAR(out[0].conductivity, w.conductivity, 5.0 * c.sonde.conductivity_noise + 1e-3);
+  EXPECT_NEAR(out[0].ph, w.ph, 5.0 * c.sonde.ph_noise + 1e-3);
+  EXPECT_GT(out[0].time, 1.7e9);
+}
+
+TEST(Sockets, TcpServerStreamsToAClientAndDropsItOnClose) {
+  TcpServer server(45871);
+  std::string error;
+  ASSERT_TRUE(server.open(&error)) << error;
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(45871);
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
+  for (int i = 0; i < 100 && server.clients() == 0; ++i) {
+    server.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(server.clients(), 1u);
+  server.send(std::string("012.345m\r\n"));
+  char buf[32] = {};
+  const ssize_t n = ::recv(fd, buf, sizeof(buf), 0);
+  ASSERT_EQ(n, 10);
+  EXPECT_EQ(std::string(buf, 10), "012.345m\r\n");
+  server.close();
+  EXPECT_EQ(::recv(fd, buf, sizeof(buf), 0), 0);  // the device went away
+  ::close(fd);
+}
+
+}  // namespace
+}  // namespace emulators
+}  // namespace endurance_sim
