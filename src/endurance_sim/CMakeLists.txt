@@ -92,6 +92,7 @@ catkin_install_python(PROGRAMS scripts/generate_lake.py
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/device_emulators.launch)
   roslaunch_add_file_check(launch/lake_sim.launch)
   catkin_add_gtest(test_${PROJECT_NAME}_core
     test/test_main.cpp
@@ -111,4 +112,5 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/lake_sim.test)
   add_rostest(test/lake_sim_bad_world.test)
+  add_rostest(test/device_emulators.test)
 endif()

@@ -125,11 +125,12 @@ class LakeSimTest(unittest.TestCase):
             with self.lock:
                 if self.odom.pose.pose.position.z < z0 - 0.5 and not self.contacts.touching_ice:
                     left = True
+                    vz = self.odom.twist.twist.linear.z  # while thrusting down
+                    z = self.odom.pose.pose.position.z
                     break
         self.assertTrue(left, 'thruster command did not move the vehicle down')
-        with self.lock:
-            self.assertTrue(math.isfinite(self.odom.pose.pose.position.z))
-            self.assertLess(self.odom.twist.twist.linear.z, -0.05)  # body z = map z when level
+        self.assertTrue(math.isfinite(z))
+        self.assertLess(vz, -0.05)  # body z = map z when level
 
 
 if __name__ == '__main__':
