@@ -5,6 +5,7 @@ add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   actionlib
+  diagnostic_updater
   endurance_msgs
   geometry_msgs
   nav_msgs
@@ -23,6 +24,7 @@ catkin_package(
   LIBRARIES ${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core
   CATKIN_DEPENDS
     actionlib
+    diagnostic_updater
     endurance_msgs
     geometry_msgs
     nav_msgs
@@ -100,6 +102,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   add_rostest(test/export_profiles.test)
+  add_rostest(test/profiler_bad_parameter.test)
   add_rostest(test/profiler_node.test)
   roslaunch_add_file_check(launch)
   catkin_add_gtest(test_cast_sim test/test_cast_sim.cpp test/test_main.cpp)

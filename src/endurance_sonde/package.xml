@@ -13,6 +13,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>actionlib</depend>
+  <depend>diagnostic_updater</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

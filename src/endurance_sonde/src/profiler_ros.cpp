@@ -81,6 +81,11 @@ ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     led.data = false;
     led_pub_.publish(led);
   }
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, name_);
+  diagnostics_->setHardwareID("sonde profiler (winch, altimeter, sonde)");
+  diagnostics_->add("profiler", this, &ProfilerRos::diagnose);
+  diagnostics_timer_ = nh.createTimer(ros::Duration(1.0),
+                                      [this](const ros::TimerEvent&) { diagnostics_->update(); });
   server_ = std::make_unique<actionlib::SimpleActionServer<endurance_msgs::ProfileAction>>(
       nh, "profile", [this](const endurance_msgs::ProfileGoalConstPtr& goal) { executeCb(goal); },
       false);
@@ -91,6 +96,7 @@ ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
 ProfilerRos::~ProfilerRos() {
   stopping_ = true;
   timer_.stop();
+  diagnostics_timer_.stop();
   if (server_)
     server_->shutdown();  // joins the execute thread, which sees stopping_ and stops the winch
   if (ok_) {
@@ -583,6 +589,35 @@ bool ProfilerRos::manualCb(endurance_msgs::SpoolManual::Request& req,
   }
   res.payout = spooler_.payout;
   return true;
+}
+
+void ProfilerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
+  const HeightEstimate e = profiler_->estimator().estimate(now.toSec());
+  const Phase phase = profiler_->phase();
+  const bool spooler_fresh =
+      !spooler_received_.isZero() && (now - spooler_received_).toSec() <= spooler_timeout_;
+  if (phase == Phase::FAULT_HOLD)
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "winch stopped with the sonde out: " + profiler_->result().message);
+  else if (!spooler_fresh)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no recent spooler state");
+  else if (profiler_->active() && e.state == EstimatorState::LOST)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "height estimate lost");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, toString(phase));
+  status.add("phase", toString(phase));
+  status.add("estimator_state", toString(e.state));
+  status.add("height_above_bottom [m]", e.height);
+  status.add("height_sigma [m]", e.height_sigma);
+  status.add("payout [m]", spooler_.payout);
+  status.add("altimeter_accepted", e.accepted_returns);
+  status.add("altimeter_rejected", e.rejected_returns);
+  status.add("altimeter_dropouts", e.dropouts);
+  status.add("stale_measurements", e.stale_measurements);
+  status.add("casts", cast_number_);
+  status.add("last_outcome", toString(profiler_->result().outcome));
 }
 
 void ProfilerRos::timerCb(const ros::TimerEvent&) {

@@ -11,6 +11,7 @@ import rospy
 import tf2_ros
 from endurance_msgs.msg import BinnedProfile, ProfileAction, ProfileGoal, ProfileResult
 from endurance_msgs.srv import SpoolManual, SpoolManualRequest
+from diagnostic_msgs.msg import DiagnosticArray
 from std_msgs.msg import Float64
 
 
@@ -25,6 +26,8 @@ class TestProfilerNode(unittest.TestCase):
         cls.lock = threading.Lock()
         rospy.Subscriber("fake/payout", Float64, cls.on_payout)
         rospy.Subscriber("profile/binned", BinnedProfile, cls.on_profile)
+        cls.diagnostics = []
+        rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics)
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
 
@@ -36,6 +39,11 @@ class TestProfilerNode(unittest.TestCase):
     def on_profile(cls, msg):
         with cls.lock:
             cls.profiles.append(msg)
+
+    @classmethod
+    def on_diagnostics(cls, msg):
+        with cls.lock:
+            cls.diagnostics.extend(s for s in msg.status if "profiler" in s.name)
 
     def wait_stowed(self):
         deadline = rospy.Time.now() + rospy.Duration(60.0)
@@ -101,6 +109,18 @@ class TestProfilerNode(unittest.TestCase):
         self.assertEqual(self.client.get_state(), actionlib.GoalStatus.PREEMPTED)
         self.assertEqual(self.client.get_result().outcome, ProfileResult.OUTCOME_PREEMPTED)
         self.assertLess(self.payout, 0.05)
+
+    def test_e_diagnostics(self):
+        deadline = rospy.Time.now() + rospy.Duration(5.0)
+        while rospy.Time.now() < deadline and not self.diagnostics:
+            rospy.sleep(0.2)
+        with self.lock:
+            self.assertTrue(self.diagnostics)
+            status = self.diagnostics[-1]
+        values = {kv.key: kv.value for kv in status.values}
+        self.assertIn("estimator_state", values)
+        self.assertGreater(int(values["casts"]), 1)
+        self.assertGreater(int(values["altimeter_accepted"]), 0)
 
     def test_d_manual_moves(self):
         rospy.wait_for_service("profile/manual", 10.0)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <endurance_msgs/Dvl.h>
 #include <endurance_msgs/ProfileAction.h>
 #include <endurance_msgs/SondeSample.h>
@@ -45,6 +46,7 @@ class ProfilerRos {
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void dvlCb(const endurance_msgs::Dvl::ConstPtr& msg);
   void timerCb(const ros::TimerEvent& event);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   // All below: call with mutex_ held.
   SpoolCommandOut stepLocked(const ros::Time& now);
@@ -105,6 +107,8 @@ class ProfilerRos {
   ros::ServiceServer manual_srv_;
   ros::Timer timer_;
   tf2_ros::TransformBroadcaster tf_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  ros::Timer diagnostics_timer_;
   std::unique_ptr<actionlib::SimpleActionServer<endurance_msgs::ProfileAction>> server_;
 };
 
