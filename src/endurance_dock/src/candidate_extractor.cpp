@@ -208,8 +208,10 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
     run.parent = r;  // flatten for the second pass
     Blob& b = blobs_[r];
     if (r == i) {
-      b = Blob{0, 0.0, 0.0, 0.0, 0.0F};
+      b = Blob{0, 0.0, 0.0, 0.0, 0.0F, false};
     }
+    b.on_edge =
+        b.on_edge || run.x0 == 0 || run.x1 == w - 1 || run.row == 0 || run.row == gray.rows - 1;
     const int len = run.x1 - run.x0 + 1;
     const uint8_t* p = gray.ptr<uint8_t>(run.row);
     int64_t s = 0;
@@ -245,7 +247,7 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
       continue;
     }
     const Blob& b = blobs_[i];
-    if (b.area < min_area || b.area > max_area) {
+    if (b.area < min_area || b.area > max_area || (b.on_edge && params_.reject_edge_blobs)) {
       continue;
     }
     Candidate c;
@@ -257,6 +259,9 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
     if (c.roundness < params_.min_roundness) {
       continue;
     }
+    c.edge_distance = std::min(std::min(c.u, static_cast<float>(w - 1) - c.u),
+                               std::min(c.v, static_cast<float>(gray.rows - 1) - c.v)) -
+                      c.radius;
     c.mean = static_cast<float>(b.sum_i / b.area);
     c.contrast = c.mean - ringMean(gray, c.u, c.v, c.radius + kRingGap);
     if (c.contrast < params_.min_contrast) {

@@ -27,6 +27,8 @@ std::string TrackerParams::validate() const {
     os << "min_run = " << min_run << " s is outside [0, 1]";
   } else if (score_threshold < 1 || score_threshold > 1000) {
     os << "score_threshold = " << score_threshold << " is outside [1, 1000]";
+  } else if (!(edge_margin >= 0.0) || !(edge_margin <= 1000.0)) {
+    os << "edge_margin = " << edge_margin << " px is outside [0, 1000]";
   } else if (max_tracks < 1 || max_tracks > 1024) {
     os << "max_tracks = " << max_tracks << " is outside [1, 1024]";
   }
@@ -257,6 +259,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.u = c.u;
       t.v = c.v;
       t.radius = c.radius;
+      t.edge_distance = c.edge_distance;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
       t.last_seen = stamp;
@@ -269,7 +272,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.v = c.v;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
-    } else {
+    } else if (t.seen_now || t.edge_distance >= params_.edge_margin) {
       push(ti, stamp, t.seen_now ? 1 : 0);
     }
     expire(ti, stamp);
@@ -291,6 +294,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     t.u = c.u;
     t.v = c.v;
     t.radius = c.radius;
+    t.edge_distance = c.edge_distance;
     t.theta_x = c.theta_x;
     t.theta_y = c.theta_y;
     t.last_seen = stamp;

@@ -84,10 +84,12 @@ TEST(CandidateExtractor, MergesDiagonallyTouchingPixelsAndHandlesBorders) {
   p.min_area = 4;
   p.min_roundness = 0.1;
   p.min_contrast = 0;
+  p.reject_edge_blobs = false;
   CandidateExtractor ex(p);
   std::vector<Candidate> cs;
   ASSERT_TRUE(ex.extract(img, &cs));
   ASSERT_EQ(cs.size(), 1U);
+  EXPECT_FLOAT_EQ(cs[0].edge_distance, (69.0F - 68.0F) - 1.5F);  // touches the right edge
   EXPECT_FLOAT_EQ(cs[0].area, 4.0F);
   EXPECT_FLOAT_EQ(cs[0].u, 68.0F);
   EXPECT_FLOAT_EQ(cs[0].v, 11.0F);
@@ -145,4 +147,17 @@ TEST(CandidateExtractor, KeepsTheLargestWhenTooMany) {
   for (const Candidate& c : cs) {
     EXPECT_GT(c.u, 40.0 + 55.0 * 6.5);
   }
+}
+
+TEST(CandidateExtractor, DropsBlobsCutByTheImageEdge) {
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(40));
+  drawSpot(&img, Spot{3.0, 200.0, 6.0, 255});    // cut by the left edge
+  drawSpot(&img, Spot{300.0, 477.0, 5.0, 255});  // cut by the bottom edge
+  drawSpot(&img, Spot{30.0, 30.0, 5.0, 255});    // whole, 30 px in
+  CandidateExtractor ex;
+  std::vector<Candidate> cs;
+  ASSERT_TRUE(ex.extract(img, &cs));
+  ASSERT_EQ(cs.size(), 1U);
+  EXPECT_NEAR(cs[0].u, 30.0, 0.3);
+  EXPECT_NEAR(cs[0].edge_distance, 30.0 - cs[0].radius, 0.5);
 }

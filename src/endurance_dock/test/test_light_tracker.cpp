@@ -247,3 +247,29 @@ TEST(LightTracker, WithoutTheSizeGateTheGlareHidesTheLamp) {
   EXPECT_TRUE(found_with);
   EXPECT_FALSE(found_without);
 }
+
+TEST(LightTracker, ALightLeavingTheViewIsNotUnseen) {
+  // A steady light drifting out of the image: while its last circle was near the edge, frames
+  // without it record nothing, so it does not score as blinking.
+  LightTracker tracker;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<Candidate> cs;
+    if (i % 10 < 5) {  // visible, then out of view, again and again (at the edge)
+      Candidate c = cand(0.3, 0.0, 4);
+      c.edge_distance = 3.0F;
+      cs.push_back(c);
+    }
+    EXPECT_FALSE(tracker.update(cs, i / 6.0).found) << "frame " << i;
+  }
+  // The same pattern away from the edge is a blinking light.
+  LightTracker inner;
+  bool found = false;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<Candidate> cs;
+    if (i % 10 < 5) {
+      cs.push_back(cand(0.0, 0.0, 4));
+    }
+    found = inner.update(cs, i / 6.0).found || found;
+  }
+  EXPECT_TRUE(found);
+}

@@ -18,8 +18,9 @@ struct Candidate {
   float roundness = 0.0F;  // area / (pi radius^2): 1 for a filled disc, small for streaks
   float mean = 0.0F;       // [grey level] mean intensity inside the blob
   float contrast = 0.0F;   // [grey level] mean inside minus mean of a ring around the circle
-  double theta_x = 0.0;    // [rad] direction of (u, v), see Angles
-  double theta_y = 0.0;    // [rad]
+  float edge_distance = 1e9F;  // [px] from the circle to the nearest image edge
+  double theta_x = 0.0;        // [rad] direction of (u, v), see Angles
+  double theta_y = 0.0;        // [rad]
 };
 
 struct ExtractorParams {
@@ -32,7 +33,10 @@ struct ExtractorParams {
   double min_roundness = 0.5;  // [0..1] area / bounding-circle area
   double min_contrast = 40.0;  // [grey level] blob mean minus the ring around it
   int max_candidates = 32;     // kept by decreasing area when more pass the gates
-  int max_runs = 20000;        // bright runs per image; beyond it the image is rejected
+  /// Blobs touching the image edge are cut by it: their centre and shape are wrong and they
+  /// flicker as they leave the view, so they are dropped.
+  bool reject_edge_blobs = true;
+  int max_runs = 20000;  // bright runs per image; beyond it the image is rejected
 
   /// Empty when usable, else a message naming the field and its allowed range.
   std::string validate() const;
@@ -72,6 +76,7 @@ class CandidateExtractor {
     double sum_y;
     double sum_i;
     float max_d2;
+    bool on_edge;
   };
 
   int findRoot(int i);

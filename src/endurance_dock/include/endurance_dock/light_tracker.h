@@ -24,7 +24,10 @@ struct TrackerParams {
   /// one frame (0.17 s), so the default changes nothing there. 0 = count every change. [s, 0..1]
   double min_run = 0.1;
   int score_threshold = 4;  // [transitions, 1..1000] a track at or above it is a blinking light
-  int max_tracks = 64;      // [1..4096] the track pool; the longest-unseen track is recycled
+  /// An unmatched track whose circle was within this of the image edge may have left the view:
+  /// it records nothing rather than "unseen" (a light counts only while in view). [px, 0..1000]
+  double edge_margin = 12.0;
+  int max_tracks = 64;  // [1..4096] the track pool; the longest-unseen track is recycled
 
   std::string validate() const;
 };
@@ -81,6 +84,7 @@ class LightTracker {
     bool active = false;
     uint32_t id = 0;
     float u = 0.0F, v = 0.0F, radius = 0.0F;
+    float edge_distance = 1e9F;  // [px] when last seen
     double theta_x = 0.0, theta_y = 0.0;
     double last_seen = 0.0;  // [s]
     bool seen_now = false;
