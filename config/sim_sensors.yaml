@@ -80,4 +80,13 @@ sonde:                         # multi-parameter sonde, CSV lines over TCP (driv
   cdom_noise: 0.1              # [ppb]
   light_noise: 0.05            # [umol/m^2/s]
 
+spooler:                       # Copley Accelnet servo drive of the sonde winch, ASCII over TCP
+  port: 5108
+  node: -1                     # CAN node id (-1: the directly addressed drive)
+  counts_per_meter: 1.0e+5     # [counts/m] of cable (the spooler driver's default)
+  max_payout: 60.0             # [m] cable on the drum (lake max depth ~40 m)
+  max_speed: 0.5               # [m/s] winch motor limit (seed profiler: slow descents, 0.1 m bins)
+  idle_current: 0.4            # [A] holding current
+  current_per_speed: 3.0       # [A per m/s] load of hauling the sonde
+
 device_disconnect_duration: 3.0  # [s] sim time the emulators refuse connections under fault device_disconnect

@@ -328,6 +328,47 @@ TEST(Sonde, RecordsTheWaterColumnAtTheSondeDepth) {
   EXPECT_GT(out[0].time, 1.7e9);
 }
 
+std::string feed(SpoolerModel& m, const std::string& commands) {
+  return m.handle(reinterpret_cast<const std::uint8_t*>(commands.data()), commands.size());
+}
+
+TEST(Spooler, CopleyDriveAnswersAndMovesTheCable) {
+  const EmulatorConfig c = config();
+  SpoolerModel m(c.spooler);
+  // Velocity mode: 5000 counts/s = 0.05 m/s for 10 s.
+  EXPECT_EQ(feed(m, "s r0x24 11\rs r0x2f 50000\r"), "ok\rok\r");
+  for (int i = 0; i < 1000; ++i) {
+    m.step(0.01);
+  }
+  EXPECT_NEAR(m.payout(), 0.5, 1e-6);
+  EXPECT_EQ(feed(m, "g r0x32\r"), "v 50000\r");
+  // The reply parses with the driver's parser, paired with its command.
+  proto::copley::CopleyParser parser;
+  parser.expect(proto::copley::getCommand(proto::copley::kRegActualCurrent));
+  const std::string current = feed(
+      m, proto::copley::encodeCommand(proto::copley::getCommand(proto::copley::kRegActualCurrent)));
+  std::vector<proto::copley::Reply> replies;
+  parser.feed(reinterpret_cast<const std::uint8_t*>(current.data()), current.size(), replies);
+  ASSERT_EQ(replies.size(), 1u);
+  proto::copley::DriveState state;
+  EXPECT_TRUE(state.apply(replies[0]));
+  EXPECT_NEAR(state.current, c.spooler.idle_current + c.spooler.current_per_speed * 0.05, 0.011);
+  // Position mode: a trapezoidal move to 2 m at 0.1 m/s.
+  EXPECT_EQ(feed(m, "s r0x24 21\rs r0xca 200000\rs r0xcb 100000\rs r0xcc 1000\rt 1\r"),
+            "ok\rok\rok\rok\rok\r");
+  for (int i = 0; i < 3000; ++i) {
+    m.step(0.01);
+  }
+  EXPECT_NEAR(m.payout(), 2.0, 1e-9);
+  EXPECT_EQ(feed(m, "g r0xa0\r"), "v 0\r");  // move finished
+  EXPECT_EQ(feed(m, "bogus\r"), "e 3\r");
+  // The sonde hangs at payout below the hull, and rests on the bottom when there is slack.
+  VehicleState v = truthAt(300.0, -100.0, -5.0, 0.0).state;
+  EXPECT_NEAR(sondePosition(v, 1.6, 0.5, 2.0, lake().get()).z(), -8.3, 1e-9);
+  const Eigen::Vector3d on_bottom = sondePosition(v, 1.6, 0.5, 80.0, lake().get());
+  EXPECT_NEAR(on_bottom.z(), lake()->bottomZ(300.0, -100.0), 1e-9);
+}
+
 TEST(Sockets, TcpServerStreamsToAClientAndDropsItOnClose) {
   TcpServer server(45871);
   std::string error;

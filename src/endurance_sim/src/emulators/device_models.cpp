@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "endurance_sim/config_error.h"
@@ -16,6 +17,7 @@ namespace pd0 = endurance_driver::protocol::pd0;
 namespace paro = endurance_driver::protocol::paro;
 namespace psimssb = endurance_driver::protocol::psimssb;
 namespace sonde = endurance_driver::protocol::sonde;
+namespace copley = endurance_driver::protocol::copley;
 
 namespace {
 
@@ -135,6 +137,15 @@ EmulatorConfig EmulatorConfig::load(const std::string& path) {
   c.sonde.turbidity_noise = s["turbidity_noise"].asDouble(kTiny, 100.0, "NTU");
   c.sonde.cdom_noise = s["cdom_noise"].asDouble(kTiny, 100.0, "ppb");
   c.sonde.light_noise = s["light_noise"].asDouble(kTiny, 100.0, "umol/m^2/s");
+
+  const YamlField w = root["spooler"];
+  c.spooler.port = portField(w["port"]);
+  c.spooler.node = static_cast<int>(w["node"].asDouble(-1, 127, "", -1));
+  c.spooler.counts_per_meter = w["counts_per_meter"].asDouble(1.0, 1.0e9, "counts/m");
+  c.spooler.max_payout = w["max_payout"].asDouble(0.1, 1000.0, "m");
+  c.spooler.max_speed = w["max_speed"].asDouble(0.01, 10.0, "m/s");
+  c.spooler.idle_current = w["idle_current"].asDouble(0.0, 50.0, "A");
+  c.spooler.current_per_speed = w["current_per_speed"].asDouble(0.0, 100.0, "A s/m");
 
   c.disconnect_duration = root["device_disconnect_duration"].asDouble(0.1, 600.0, "s");
   return c;
@@ -472,8 +483,128 @@ std::string SondeModel::encode(double time, const Eigen::Vector3d& sonde_positio
   return sonde::encode(sample(time, sonde_position, world), format_);
 }
 
-Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset) {
-  return state.position - Eigen::Vector3d(0.0, 0.0, 0.5 * hull_height + offset);
+Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset,
+                              double payout, const LakeWorld* world) {
+  Eigen::Vector3d p =
+      state.position - Eigen::Vector3d(0.0, 0.0, 0.5 * hull_height + offset + payout);
+  if (world != nullptr) {
+    p.z() = std::max(p.z(), world->bottomZ(p.x(), p.y()));
+  }
+  return p;
+}
+
+// --------------------------------------------------------------------------------- spooler
+SpoolerModel::SpoolerModel(const SpoolerConfig& config) : config_(config) {}
+
+double SpoolerModel::payout() const { return std::max(0.0, position_ / config_.counts_per_meter); }
+
+std::string SpoolerModel::handle(const std::uint8_t* data, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char ch = static_cast<char>(data[i]);
+    if (ch == '\r' || ch == '\n') {
+      if (!line_.empty()) {
+        out += reply(line_);
+      }
+      line_.clear();
+    } else if (line_.size() < 64) {
+      line_ += ch;
+    }
+  }
+  return out;
+}
+
+std::string SpoolerModel::reply(const std::string& line) {
+  copley::Reply r;
+  const std::optional<copley::Command> c = copley::CopleyParser::parseCommand(line);
+  if (!c) {
+    r.type = copley::Reply::Type::kError;
+    r.error_code = 3;  // unknown command
+    return copley::encodeReply(r);
+  }
+  const double max_counts_per_s = config_.max_speed * config_.counts_per_meter;
+  if (c->type == copley::Command::Type::kGet) {
+    r.type = copley::Reply::Type::kValue;
+    switch (c->reg) {
+      case copley::kRegMotorPosition:
+        r.value = positionCounts();
+        break;
+      case copley::kRegActualCurrent: {
+        const double amps = config_.idle_current + config_.current_per_speed * std::abs(velocity_) /
+                                                       config_.counts_per_meter;
+        r.value = std::llround(amps / copley::kCurrentAmpsPerUnit);
+        break;
+      }
+      case copley::kRegEventStatus:
+        r.value = moving_ ? (1 << 27) : 0;  // bit 27: trajectory generator running
+        break;
+      case copley::kRegLatchedFaults:
+        r.value = 0;
+        break;
+      case copley::kRegDesiredState:
+        r.value = desired_state_;
+        break;
+      default:
+        r.type = copley::Reply::Type::kError;
+        r.error_code = 3;
+    }
+    return copley::encodeReply(r);
+  }
+  r.type = copley::Reply::Type::kOk;
+  if (c->type == copley::Command::Type::kTrajectory) {
+    moving_ = c->value == 1 && desired_state_ == copley::kStatePosition;
+    return copley::encodeReply(r);
+  }
+  const double v = static_cast<double>(c->value);
+  switch (c->reg) {
+    case copley::kRegDesiredState:
+      desired_state_ = c->value;
+      moving_ = false;
+      break;
+    case copley::kRegProgrammedVelocity:
+      programmed_velocity_ = std::max(-max_counts_per_s, std::min(max_counts_per_s, v / 10.0));
+      break;
+    case copley::kRegTrajectoryPosition:
+      target_ = v;
+      break;
+    case copley::kRegTrajectoryMaxVelocity:
+      move_velocity_ = std::min(max_counts_per_s, v / 10.0);
+      break;
+    case copley::kRegTrajectoryMaxAccel:
+      move_accel_ = v * 10.0;
+      break;
+    case copley::kRegTrajectoryMaxDecel:
+    case copley::kRegProfileType:
+    case copley::kRegLatchedFaults:
+      break;
+    default:
+      r.type = copley::Reply::Type::kError;
+      r.error_code = 10;
+  }
+  return copley::encodeReply(r);
+}
+
+void SpoolerModel::step(double dt) {
+  double v = 0.0;
+  if (desired_state_ == copley::kStateVelocity) {
+    v = programmed_velocity_;
+  } else if (desired_state_ == copley::kStatePosition && moving_) {
+    const double error = target_ - position_;
+    const double speed = move_velocity_ > 0.0 ? move_velocity_ : 0.0;
+    // Trapezoid: decelerate so as to stop on the target.
+    const double a = move_accel_ > 0.0 ? move_accel_ : 1.0e9;
+    const double stop_speed = std::sqrt(2.0 * a * std::abs(error));
+    v = std::copysign(std::min(speed, stop_speed), error);
+    if (std::abs(error) <= std::abs(v) * dt) {
+      position_ = target_;
+      v = 0.0;
+      moving_ = false;
+    }
+  }
+  position_ += v * dt;
+  const double max_counts = config_.max_payout * config_.counts_per_meter;
+  position_ = std::max(0.0, std::min(max_counts, position_));
+  velocity_ = v;
 }
 
 }  // namespace emulators

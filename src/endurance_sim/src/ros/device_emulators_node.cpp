@@ -42,6 +42,8 @@ class DeviceEmulatorsRos {
     usbl_ = std::make_unique<UsblModel>(config_.usbl, seed + 3);
     altimeter_ = std::make_unique<AltimeterModel>(config_.altimeter, seed + 4);
     sonde_ = std::make_unique<SondeModel>(config_.sonde, seed + 5);
+    spooler_ = std::make_unique<SpoolerModel>(config_.spooler);
+    spooler_server_ = std::make_unique<TcpServer>(config_.spooler.port);
     for (std::size_t i = 0; i < config_.depth.sensors.size(); ++i) {
       depth_.push_back(std::make_unique<DepthModel>(config_.depth, i, seed + 10 + i));
       depth_servers_.push_back(std::make_unique<TcpServer>(config_.depth.sensors[i].port));
@@ -72,6 +74,12 @@ class DeviceEmulatorsRos {
                                       [this](const ros::TimerEvent&) { sendAltimeter(); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.sonde.rate),
                                       [this](const ros::TimerEvent&) { sendSonde(); }));
+    timers_.push_back(nh_.createTimer(ros::Duration(0.02), [this](const ros::TimerEvent& e) {
+      const double dt = (e.current_real - e.last_real).toSec();
+      if (dt > 0.0 && dt < 1.0) {
+        spooler_->step(dt);
+      }
+    }));
     // Connections are made in wall time, whatever the sim's real-time factor.
     poll_timer_ = nh_.createWallTimer(ros::WallDuration(0.02),
                                       [this](const ros::WallTimerEvent&) { pollAll(); });
@@ -96,7 +104,7 @@ class DeviceEmulatorsRos {
 
   std::vector<TcpServer*> servers() {
     std::vector<TcpServer*> s = {ahrs_server_.get(), dvl_server_.get(), altimeter_server_.get(),
-                                 sonde_server_.get()};
+                                 sonde_server_.get(), spooler_server_.get()};
     for (auto& d : depth_servers_) {
       s.push_back(d.get());
     }
@@ -122,7 +130,17 @@ class DeviceEmulatorsRos {
       }
     }
     for (TcpServer* s : servers()) {
-      s->poll();  // commands from the drivers (Paro P4, MIP resume) are accepted and ignored
+      if (s == spooler_server_.get()) {
+        // The servo drive answers every command line.
+        std::vector<std::uint8_t> commands;
+        s->poll(&commands);
+        const std::string replies = spooler_->handle(commands.data(), commands.size());
+        if (!replies.empty() && !disconnected()) {
+          s->send(replies);
+        }
+      } else {
+        s->poll();  // commands from the drivers (Paro P4, MIP resume) are accepted and ignored
+      }
     }
   }
 
@@ -186,7 +204,8 @@ class DeviceEmulatorsRos {
     }
   }
   Eigen::Vector3d sondeAt() const {
-    return sondePosition(truth_.state, config_.hull_height, config_.sonde.offset_below_hull);
+    return sondePosition(truth_.state, config_.hull_height, config_.sonde.offset_below_hull,
+                         spooler_->payout(), world_.get());
   }
   void sendAltimeter() {
     if (have_truth_ && !disconnected()) {
@@ -230,6 +249,8 @@ class DeviceEmulatorsRos {
   std::unique_ptr<UsblModel> usbl_;
   std::unique_ptr<AltimeterModel> altimeter_;
   std::unique_ptr<SondeModel> sonde_;
+  std::unique_ptr<SpoolerModel> spooler_;
+  std::unique_ptr<TcpServer> spooler_server_;
   std::vector<std::unique_ptr<DepthModel>> depth_;
   std::unique_ptr<TcpServer> ahrs_server_, dvl_server_, altimeter_server_, sonde_server_;
   std::vector<std::unique_ptr<TcpServer>> depth_servers_;

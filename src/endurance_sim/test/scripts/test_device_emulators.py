@@ -14,7 +14,7 @@ import rostest
 from endurance_msgs.srv import SetFault
 from nav_msgs.msg import Odometry
 
-AHRS, DEPTH_FWD, USBL, ALTIMETER = 5101, 5103, 5105, 5106
+AHRS, DEPTH_FWD, USBL, ALTIMETER, SPOOLER = 5101, 5103, 5105, 5106, 5108
 
 
 def connect(port, timeout=10.0):
@@ -140,6 +140,20 @@ class DeviceEmulatorsTest(unittest.TestCase):
         self.assertGreater(len(after), 5)
         self.assertTrue(all(l == b'000.000m' for l in after), after[-3:])
         self.assertTrue(self.set_fault('altimeter_dropout', False).success)
+        s.close()
+
+        # Spooler: the Copley drive answers get/set and pays out cable in velocity mode.
+        s = connect(SPOOLER)
+        s.sendall(b'g r0x32\r')
+        self.assertEqual(read_for(s, 0.5), b'v 0\r')
+        s.sendall(b's r0x24 11\rs r0x2f 10000\r')  # 1000 counts/s = 1 cm/s
+        self.assertEqual(read_for(s, 0.5), b'ok\rok\r')
+        time.sleep(1.0)
+        s.sendall(b'g r0x32\r')
+        reply = read_for(s, 0.5)
+        self.assertTrue(reply.startswith(b'v '), reply)
+        self.assertGreater(int(reply[2:].strip()), 500)
+        s.sendall(b's r0x24 0\r')
         s.close()
 
         res = self.set_fault('kraken', True)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <endurance_driver/protocol/copley.h>
 #include <endurance_driver/protocol/mip.h>
 #include <endurance_driver/protocol/paroscientific.h>
 #include <endurance_driver/protocol/pd0.h>
@@ -87,6 +88,16 @@ struct SondeConfig {
          orp_noise = 0, chlorophyll_noise = 0, turbidity_noise = 0, cdom_noise = 0, light_noise = 0;
 };
 
+struct SpoolerConfig {
+  int port = 5108;
+  int node = -1;                    // CAN node the drive answers as (-1: the addressed drive)
+  double counts_per_meter = 1.0e5;  // [counts/m] of cable
+  double max_payout = 60.0;         // [m] cable on the drum
+  double max_speed = 0.5;           // [m/s] motor limit
+  double idle_current = 0.4;        // [A]
+  double current_per_speed = 3.0;   // [A per m/s]
+};
+
 // config/sim_sensors.yaml.
 struct EmulatorConfig {
   std::uint32_t seed = 1;
@@ -96,6 +107,7 @@ struct EmulatorConfig {
   UsblConfig usbl;
   AltimeterConfig altimeter;
   SondeConfig sonde;
+  SpoolerConfig spooler;
   double disconnect_duration = 3.0;  // [s]
   double hull_height = 1.6;          // [m] from vehicle.yaml, for the sonde's stowed depth
 
@@ -227,8 +239,37 @@ class SondeModel {
   std::mt19937 rng_;
 };
 
-// Where the stowed sonde hangs: below the hull bottom, under base_link.
-Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset);
+// Copley servo drive of the sonde winch: answers the ASCII commands (get/set registers,
+// trajectory) and moves the drum in velocity mode (desired state 11) or along a trapezoidal
+// position move (desired state 21, started by "t 1").
+class SpoolerModel {
+ public:
+  explicit SpoolerModel(const SpoolerConfig& config);
+  // Feeds bytes from the host; returns the reply bytes (one reply per command line).
+  std::string handle(const std::uint8_t* data, std::size_t n);
+  void step(double dt);
+  double payout() const;  // [m] cable paid out, >= 0
+  std::int64_t positionCounts() const { return static_cast<std::int64_t>(std::llround(position_)); }
+
+ private:
+  std::string reply(const std::string& line);
+
+  SpoolerConfig config_;
+  std::string line_;
+  double position_ = 0.0;  // [counts]
+  double velocity_ = 0.0;  // [counts/s] actual
+  std::int64_t desired_state_ = 0;
+  double programmed_velocity_ = 0.0;  // [counts/s]
+  double target_ = 0.0;               // [counts]
+  double move_velocity_ = 0.0;        // [counts/s] trajectory max velocity
+  double move_accel_ = 0.0;           // [counts/s^2]
+  bool moving_ = false;
+};
+
+// Where the sonde hangs: `offset` below the hull bottom plus the cable paid out, never below the
+// lake bottom (the cable goes slack when the sonde sits on the sediment).
+Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset,
+                              double payout = 0.0, const LakeWorld* world = nullptr);
 
 }  // namespace emulators
 }  // namespace endurance_sim
