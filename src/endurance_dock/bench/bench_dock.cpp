@@ -449,7 +449,11 @@ int main() {
     w.half_fov = 0.5 * 2.0 * std::atan(320.0 / 500.0);
     w.angle_noise = 0.002;
     w.rng.seed(k + 1);
-    const double r_max = sm.params().spiral.min_radius;
+    endurance_dock::DockGoal goal;
+    goal.distance_travelled = 300.0 + 700.0 * unit(rng);
+    // Anywhere within the first spiral's r_max of the hole (from the drift model).
+    const double r_max =
+        endurance_dock::SpiralPlanner(params.spiral).maxRadius(goal.distance_travelled, 0);
     const double r = r_max * std::sqrt(unit(rng));
     const double a = 2.0 * M_PI * unit(rng);
     w.p = Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
@@ -457,12 +461,10 @@ int main() {
     w.yaw = 2.0 * M_PI * unit(rng);
     const double ca = 2.0 * M_PI * unit(rng);
     w.current = 0.02 * unit(rng) * Eigen::Vector2d(std::cos(ca), std::sin(ca));
-    endurance_dock::DockGoal goal;
-    goal.distance_travelled = 300.0 + 700.0 * unit(rng);
     if (!sm.start(goal, w.sense()).empty()) {
       continue;
     }
-    while (w.t < 3000.0) {
+    while (w.t < 6000.0) {
       const endurance_dock::DockCommand cmd = sm.step(w.sense());
       if (sm.state() == endurance_dock::DockState::kDone ||
           sm.state() == endurance_dock::DockState::kAborted) {
