@@ -7,7 +7,8 @@ RVIZ ?= 0
 RTF ?= 1.0
 FUZZ_SECONDS ?= 60
 CATKIN := source scripts/env.sh && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-          -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
+          -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON -DCATKIN_WHITELIST_PACKAGES="" \
+          -DCATKIN_BLACKLIST_PACKAGES=""
 
 .PHONY: all deps build test run bench fuzz format lint clean
 

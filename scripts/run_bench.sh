@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make bench`: runs every bench_* executable the packages build and the scenario benchmarks under
 # test/bench/, and prints each figure on its own line `BENCH <name> <value> <unit>`.
-set -uo pipefail
+set -o pipefail
 cd "$(dirname "$0")/.."
 source scripts/env.sh
 source devel/setup.bash

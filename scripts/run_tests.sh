@@ -2,7 +2,7 @@
 # The test run behind `make test`: catkin_lint on every package, every gtest/rostest/launch check that
 # the packages register (catkin_make run_tests), a short bounded fuzz run of every protocol parser,
 # then one summary line `N passed, M failed` counted from the JUnit XML of all of them.
-set -uo pipefail
+set -o pipefail
 cd "$(dirname "$0")/.."
 source scripts/env.sh
 source devel/setup.bash
