@@ -23,6 +23,7 @@ find_package(endurance_driver REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(benchmark QUIET)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
@@ -73,6 +74,14 @@ add_executable(device_emulators src/ros/device_emulators_node.cpp)
 target_include_directories(device_emulators PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(device_emulators ${PROJECT_NAME}_emulators ${catkin_LIBRARIES})
 add_dependencies(device_emulators ${catkin_EXPORTED_TARGETS})
+
+if(benchmark_FOUND)
+  add_executable(bench_lake_sim bench/bench_lake_sim.cpp)
+  target_compile_definitions(bench_lake_sim PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(bench_lake_sim ${PROJECT_NAME}_core benchmark::benchmark)
+  install(TARGETS bench_lake_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cmake/camera.cmake")
   include(cmake/camera.cmake)

@@ -78,16 +78,17 @@ double ContactModel::maxStableTimeStep(const VehicleModel& model) const {
 
 ContactResult ContactModel::compute(const LakeWorld& world, const VehicleState& state) const {
   ContactResult result;
-  // Broad phase: far from every surface, no sample point can touch anything.
-  {
-    const Eigen::Vector3d& c = state.position;
-    const double bottom = c.z() - world.bottomZ(c.x(), c.y());
-    const double ice = -world.iceDraftAt(c.x(), c.y()) - c.z();
-    const double hole = world.distanceFromHoleAxis(c.x(), c.y()) - world.holeRadius();
-    const double glacier = world.glacierSignedDistance(c.x(), c.y());
-    if (bottom > 2.0 * reach_ && ice > reach_ && glacier > reach_ && hole > reach_) {
-      return result;
-    }
+  // Broad phase: a surface far from the hull centre cannot touch any sample point. The bottom
+  // gets twice the margin for its slope under the hull.
+  const Eigen::Vector3d& centre = state.position;
+  const bool check_bottom = centre.z() - world.bottomZ(centre.x(), centre.y()) < 2.0 * reach_ + 1.0;
+  const bool near_hole =
+      world.distanceFromHoleAxis(centre.x(), centre.y()) - world.holeRadius() < reach_;
+  const bool check_ice =
+      near_hole || -world.iceDraftAt(centre.x(), centre.y()) - centre.z() < reach_ + 1.0;
+  const bool check_glacier = world.glacierSignedDistance(centre.x(), centre.y()) < reach_ + 1.0;
+  if (!check_bottom && !check_ice && !check_glacier) {
+    return result;
   }
   const Eigen::Matrix3d rot = state.orientation.toRotationMatrix();
   const Eigen::Vector2d hole = world.holeCentre();
@@ -123,7 +124,7 @@ ContactResult ContactModel::compute(const LakeWorld& world, const VehicleState& 
         rot * (state.linear_velocity + state.angular_velocity.cross(sample));
 
     // Bottom: surface z = -depth(x, y); normal up the depth gradient.
-    {
+    if (check_bottom) {
       const double zb = world.bottomZ(p.x(), p.y());
       const Eigen::Vector2d g = world.depthGradientAt(p.x(), p.y());
       const Eigen::Vector3d n = Eigen::Vector3d(g.x(), g.y(), 1.0).normalized();
@@ -134,9 +135,9 @@ ContactResult ContactModel::compute(const LakeWorld& world, const VehicleState& 
     }
 
     // Ice slab between z = -draft and z = freeboard, pierced by the melt hole.
-    const double draft = world.iceDraftAt(p.x(), p.y());
-    const double r_h = (p.head<2>() - hole).norm();
-    if (p.z() < world.iceFreeboard()) {
+    if (check_ice && p.z() < world.iceFreeboard()) {
+      const double draft = world.iceDraftAt(p.x(), p.y());
+      const double r_h = (p.head<2>() - hole).norm();
       const double below_underside = -draft - p.z();  // > 0 under the ice
       if (r_h >= hole_r) {
         const double to_wall = r_h - hole_r;
@@ -160,7 +161,7 @@ ContactResult ContactModel::compute(const LakeWorld& world, const VehicleState& 
     }
 
     // Glacier face: vertical wall from the bottom to its top.
-    if (p.z() < world.glacierTop()) {
+    if (check_glacier && p.z() < world.glacierTop()) {
       Eigen::Vector2d n2;
       const double sd = world.glacierSignedDistance(p.x(), p.y(), &n2);
       if (sd < 1.0) {
