@@ -5,6 +5,7 @@
 # Frames (no leading '/')
 spooler_frame: spooler_link      # cable exit on the vehicle (from the URDF)
 sonde_frame: sonde_link          # published by the profiler, hanging under spooler_frame
+altimeter_frame: sonde_altimeter_link  # under sonde_frame at -altimeter_offset, x axis down
 map_frame: map                   # frame of the binned profile's cast position
 
 control_rate: 20.0               # [Hz] winch command rate

@@ -225,8 +225,10 @@ AltimeterVerdict HeightEstimator::updateAltimeter(double stamp, double range, bo
   // An echo travelling with the sonde has an implied bottom that moves as much as the sonde:
   // the sonde must have moved clearly more than the candidates' spread.
   const bool moved = z_hi - z_lo >= config_.reacquire_min_motion && z_hi - z_lo >= 2.0 * (hi - lo);
-  const bool shallower_far =
-      have_bottom_ && mean < b_ && mean - z_ - config_.altimeter_offset >= config_.near_field_range;
+  // With no bottom at all yet (no prior), a steady far echo is the best there is: take it, or
+  // a sonde held still for lack of an estimate could never start.
+  const bool far = mean - z_ - config_.altimeter_offset >= config_.near_field_range;
+  const bool shallower_far = far && (!have_bottom_ || mean < b_);
   if (n >= config_.reacquire_count && stamp - first_stamp >= config_.reacquire_min_span &&
       (moved || shallower_far)) {
     const double spread_var = std::pow((hi - lo) / 2.0, 2);

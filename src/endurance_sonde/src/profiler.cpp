@@ -101,7 +101,6 @@ std::string validateProfilerConfig(const ProfilerConfig& c) {
       {"ice_pick_max_depth_rate", c.ice_pick_max_depth_rate, 1e-4, 10.0},
       {"ice_pick_timeout", c.ice_pick_timeout, 0.1, 3600.0},
       {"vehicle_timeout", c.vehicle_timeout, 0.01, 60.0},
-      {"spooler_timeout", c.spooler_timeout, 0.01, 60.0},
       {"arrive_tolerance", c.arrive_tolerance, 1e-3, 1.0},
       {"settle_time", c.settle_time, 0.0, 600.0},
       {"imaging_rise", c.imaging_rise, 0.0, 20.0},

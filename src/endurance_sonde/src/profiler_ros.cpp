@@ -109,6 +109,7 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
   auto d = [&](const char* name, double* value) { pnh.param(name, *value, *value); };
   pnh.param("spooler_frame", spooler_frame_, spooler_frame_);
   pnh.param("sonde_frame", sonde_frame_, sonde_frame_);
+  pnh.param("altimeter_frame", altimeter_frame_, altimeter_frame_);
   pnh.param("map_frame", map_frame_, map_frame_);
   d("control_rate", &control_rate_);
   d("spooler_timeout", &spooler_timeout_);
@@ -171,7 +172,6 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
   d("max_height_sigma", &c->estimator.max_height_sigma);
   c->ice_pick_max_depth_rate = ice_pick_max_vertical_speed_;
   c->vehicle_timeout = odom_timeout_;
-  c->spooler_timeout = spooler_timeout_;
 
   struct Check {
     const char* name;
@@ -201,10 +201,12 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
       return false;
     }
   }
-  for (const std::string* frame : {&spooler_frame_, &sonde_frame_, &map_frame_}) {
+  for (const std::string* frame :
+       {&spooler_frame_, &sonde_frame_, &altimeter_frame_, &map_frame_}) {
     if (frame->empty() || frame->front() == '/') {
       *error =
-          "frame parameters (spooler_frame, sonde_frame, map_frame) must be non-empty and "
+          "frame parameters (spooler_frame, sonde_frame, altimeter_frame, map_frame) must be "
+          "non-empty and "
           "without a leading '/', got '" +
           *frame + "'";
       return false;
@@ -357,7 +359,15 @@ void ProfilerRos::publishGeometry(const ros::Time& now) {
   tf.child_frame_id = sonde_frame_;
   tf.transform.translation.z = -drop;
   tf.transform.rotation.w = 1.0;
-  tf_.sendTransform(tf);
+  // The altimeter face, looking down (x axis down, as sensor_msgs/Range expects its beam).
+  geometry_msgs::TransformStamped alt;
+  alt.header.stamp = now;
+  alt.header.frame_id = sonde_frame_;
+  alt.child_frame_id = altimeter_frame_;
+  alt.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
+  alt.transform.rotation.y = std::sqrt(0.5);  // +90 deg about y: x -> -z
+  alt.transform.rotation.w = std::sqrt(0.5);
+  tf_.sendTransform({tf, alt});
 
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker cable;

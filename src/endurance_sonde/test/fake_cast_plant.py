@@ -80,7 +80,7 @@ class FakePlant:
         now = rospy.Time.now()
         r = Range()
         r.header.stamp = now
-        r.header.frame_id = "sonde_link"
+        r.header.frame_id = "sonde_altimeter_link"
         r.radiation_type = Range.ULTRASOUND
         r.field_of_view = math.radians(6.0)
         r.min_range = 0.1

@@ -249,3 +249,17 @@ TEST(HeightEstimator, StaleAndOutOfWaterMeasurementsAreIgnored) {
   EXPECT_EQ(e.stale_measurements, 2);
 }
 }  // namespace endurance_sonde
+
+namespace endurance_sonde {
+TEST(HeightEstimator, WithoutAnyPriorAStillSondeAcquiresAFarBottom) {
+  HeightEstimator est;  // no prior: the profiler holds the sonde still while LOST
+  AltimeterVerdict last = AltimeterVerdict::DROPOUT;
+  for (int k = 0; k < 30; ++k) {
+    est.updatePressure(0.1 * k, 4.6);
+    last = est.updateAltimeter(0.1 * k, 12.0);
+    if (last == AltimeterVerdict::REACQUIRED) break;
+  }
+  EXPECT_EQ(last, AltimeterVerdict::REACQUIRED);
+  EXPECT_NEAR(est.estimate(3.0).bottom_depth, 16.6, 0.05);
+}
+}  // namespace endurance_sonde

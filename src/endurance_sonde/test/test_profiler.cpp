@@ -401,3 +401,18 @@ TEST(Profiler, WinchNotReadyWaitsThenAbortsNamingIt) {
   EXPECT_NE(sim.profiler->result().message.find("spooler"), std::string::npos);
 }
 }  // namespace endurance_sonde
+
+namespace endurance_sonde {
+TEST(Profiler, NoPriorStartsOnceTheAltimeterSeesTheBottom) {
+  SimpleCast sim;  // no DVL, no known depth: LOST until the altimeter is believed
+  ASSERT_TRUE(sim.start());
+  double height_at_turn = -1.0;
+  sim.run(600.0, [&] {
+    if (height_at_turn < 0.0 && sim.profiler->phase() == Phase::IMAGING)
+      height_at_turn = sim.trueHeight();
+    return false;
+  });
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::SUCCEEDED) << sim.profiler->result().message;
+  EXPECT_NEAR(height_at_turn, 1.0, 0.05);
+}
+}  // namespace endurance_sonde

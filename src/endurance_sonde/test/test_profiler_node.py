@@ -21,6 +21,9 @@ class TestProfilerNode(unittest.TestCase):
         rospy.init_node("test_profiler_node")
         cls.client = actionlib.SimpleActionClient("profile", ProfileAction)
         assert cls.client.wait_for_server(rospy.Duration(30.0)), "no profile action server"
+        # The fake drivers must be up (and the DVL prior received) before the first goal.
+        rospy.wait_for_message("fake/payout", Float64, 30.0)
+        rospy.sleep(1.0)
         cls.payout = 0.0
         cls.profiles = []
         cls.lock = threading.Lock()

@@ -76,7 +76,6 @@ struct ProfilerConfig {
   double ice_pick_max_depth_rate = 0.03;   // [m/s]
   double ice_pick_timeout = 120.0;         // [s]
   double vehicle_timeout = 2.0;            // [s] vehicle state older than this = lost ice-pick
-  double spooler_timeout = 0.5;            // [s]
   double arrive_tolerance = 0.03;          // [m]
   double settle_time = 1.0;                // [s] hold at the target before turning around
   double imaging_rise = 1.0;               // [m]
@@ -103,6 +102,8 @@ struct ProfilerConfig {
 
 std::string validateProfilerConfig(const ProfilerConfig& config);
 
+// The spooler driver's latest state. The caller sets valid = false when that state is stale (the
+// ROS wrapper applies its spooler_timeout) so the profiler stops the winch.
 struct SpoolerInput {
   double stamp = 0.0;  // [s]
   bool valid = false;
