@@ -14,7 +14,7 @@ mounting:                   # fallbacks = src/endurance_mission/urdf/endurance.u
   depth_aft: {xyz: [-0.70, 0.0, -0.30]}
 transponder: {xyz: [3.0, 0.0, -8.0]}   # [m] map, fallback of tf map->usbl_transponder
 initial_position: [0.0, 0.0, -5.0]     # [m] map, where the filter starts (at the melt hole)
-initial_horizontal_sigma: 0.5          # [m]
+initial_horizontal_sigma: 5.0          # [m] keep above usbl/gate_cap_sigma (see nav_filter.h)
 water:
   gravity: 9.80665                     # [m/s^2] 9.7..9.9
   surface_pressure: 101325.0           # [Pa] at the water line in the melt hole

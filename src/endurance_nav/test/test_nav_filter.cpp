@@ -146,6 +146,24 @@ TEST(NavFilter, AidedReturnBeatsDrAndRejectsMultipath) {
   EXPECT_EQ(reports.size(), a.status.fixes_accepted + a.status.fixes_rejected);
 }
 
+TEST(NavFilter, UncertainStartIsSetByTheFirstFixes) {
+  SyntheticConfig sc = baseMission();
+  sc.waypoints = {{4.0, -3.0}, {150.0, -3.0}, {0.0, 0.0}};
+  sc.seed = 6;
+  NavFilterConfig fc = filterConfigFor(sc);
+  fc.initial_position = Eigen::Vector3d(0.0, 0.0, -5.0);  // 5 m from where the vehicle is
+  SyntheticMission mission(sc);
+  NavFilter filter(fc);
+  double error_at_60s = -1.0;
+  runMission(&mission, &filter, true, [&](const SyntheticEvent& e) {
+    if (error_at_60s < 0.0 && e.imu.stamp >= 60.0) {
+      error_at_60s = (filter.state().position - mission.truth().position).head<2>().norm();
+    }
+  });
+  EXPECT_LT(error_at_60s, 1.5);
+  EXPECT_LT((filter.state().position - mission.truth().position).head<2>().norm(), 1.0);
+}
+
 TEST(NavFilter, FailingDepthSensorIsFlaggedAndDepthHolds) {
   SyntheticConfig sc = baseMission();
   sc.waypoints = {{0.0, 0.0}, {150.0, 0.0}};

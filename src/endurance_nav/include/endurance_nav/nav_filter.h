@@ -49,7 +49,10 @@ struct NavFilterConfig {
   DvlConfig dvl;
   WaterColumn water;                                           // default fresh water, 1000 kg/m^3
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();  // [m] map (melt hole)
-  double initial_horizontal_sigma = 0.5;                       // [m]
+  // [m] The start is not known better than the hole and the launch: a sigma above the gate cap
+  // lets the first (short-range, accurate) USBL fixes at the hole set the offset. An
+  // over-confident start would make the gate reject every fix for good.
+  double initial_horizontal_sigma = 5.0;
   double max_imu_step = 0.1;         // [s] longer gaps are integrated in sub-steps
   double max_imu_gap = 5.0;          // [s] beyond this the gap is bridged at constant velocity
   double max_measurement_lag = 0.5;  // [s] DVL/pressure older than the filter time are dropped
