@@ -22,6 +22,7 @@ class LakeSimTest(unittest.TestCase):
         self.first_odom = None
         self.contacts = None
         self.markers = None
+        self.rest_time = None  # sim time [s] of the first message showing the vehicle at rest
         rospy.Subscriber('/clock', Clock, self._clock)
         rospy.Subscriber('sim/ground_truth', Odometry, self._odom)
         rospy.Subscriber('sim/contacts', ContactState, self._contacts)
@@ -42,6 +43,10 @@ class LakeSimTest(unittest.TestCase):
     def _contacts(self, m):
         with self.lock:
             self.contacts = m
+            # Decided in the callback: as fast as possible, the sim outruns any polling loop.
+            if (self.rest_time is None and m.touching_ice and self.odom is not None and
+                    abs(self.odom.twist.twist.linear.z) < 0.005):
+                self.rest_time = m.header.stamp.to_sec()
 
     def _markers(self, m):
         with self.lock:
@@ -72,20 +77,18 @@ class LakeSimTest(unittest.TestCase):
         self.assertAlmostEqual(first.pose.pose.position.x, 5.0, delta=0.1)
         self.assertAlmostEqual(first.pose.pose.position.z, -5.0, delta=0.2)
 
-        def resting():
-            o, c = self.odom, self.contacts
-            return (c is not None and c.touching_ice and abs(o.twist.twist.linear.z) < 0.005 and
-                    c.header.stamp.to_sec() - start <= 60.0)
-
         def late():
             return self.odom.header.stamp.to_sec() - start > 60.0
 
-        self.assertTrue(self._wait(lambda: resting() or late(), 120.0), 'sim too slow')
+        self.assertTrue(self._wait(lambda: self.rest_time is not None or late(), 120.0),
+                        'sim too slow')
         with self.lock:
-            ok = resting()
+            rest_time = self.rest_time
             odom, contacts = self.odom, self.contacts
         p = odom.pose.pose.position
-        self.assertTrue(ok, 'not resting against the ice within 60 s: z=%.3f' % p.z)
+        self.assertIsNotNone(rest_time, 'not resting against the ice within 60 s: z=%.3f' % p.z)
+        self.assertLessEqual(rest_time - start, 60.0)
+        self.assertTrue(contacts.touching_ice)
         # The hull top (0.8 m above base_link) at the ice underside (3.0-3.5 m draft here).
         self.assertGreater(p.z + 0.8, -3.6)
         self.assertLess(p.z + 0.8, -2.9)
