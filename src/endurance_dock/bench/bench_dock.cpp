@@ -210,7 +210,7 @@ double measureDock(const std::vector<cv::Mat>& frames, const endurance_dock::Cam
   while (t1 - t0 < min_seconds) {
     for (const cv::Mat& f : frames) {
       ex.extract(f, &cs);
-      found += tracker.update(cs, stamp).found ? 1 : 0;
+      found += tracker.update(cs, stamp, &ex.rejected()).found ? 1 : 0;
       stamp += 1.0 / 30.0;
       ++n;
     }
@@ -271,7 +271,7 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
     const TruthRow& r = a.truth[i];
     ex.extract(a.frames[i], &cs);
-    const Target tg = tracker.update(cs, r.stamp);
+    const Target tg = tracker.update(cs, r.stamp, &ex.rejected());
     ++t.frames;
     t.mean_candidates += static_cast<double>(cs.size());
     seen_label = seen_label || r.labelled;

@@ -12,7 +12,8 @@ namespace endurance_dock {
 namespace {
 constexpr float kPi = 3.14159265358979F;
 constexpr int kRingSamples = 16;
-constexpr float kRingGap = 2.0F;  // [px] beyond the bounding circle, clear of blur and glow
+constexpr float kRingGap = 2.0F;          // [px] beyond the bounding circle, clear of blur and glow
+constexpr std::size_t kMaxRejected = 64;  // rejected blobs kept per image
 }  // namespace
 
 std::string ExtractorParams::validate() const {
@@ -51,6 +52,7 @@ void CandidateExtractor::setParams(const ExtractorParams& params) {
   runs_.reserve(static_cast<std::size_t>(params_.max_runs));
   blobs_.reserve(static_cast<std::size_t>(params_.max_runs));
   scratch_.reserve(256);
+  rejected_.reserve(kMaxRejected);
 }
 
 int CandidateExtractor::findRoot(int i) {
@@ -110,6 +112,7 @@ float CandidateExtractor::ringMean(const cv::Mat& gray, float u, float v, float 
 
 bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* out) {
   out->clear();
+  rejected_.clear();
   if (gray.empty() || gray.type() != CV_8UC1) {
     return false;
   }
@@ -229,7 +232,7 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
   for (int i = 0; i < n_runs; ++i) {
     const Run& run = runs_[i];
     Blob& b = blobs_[run.parent];
-    if (b.area < min_area || b.area > max_area) {
+    if (b.area < min_area) {
       continue;
     }
     const float cu = static_cast<float>(b.sum_x / b.area);
@@ -242,13 +245,14 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
   }
 
   scratch_.clear();
+  rejected_.clear();
   for (int i = 0; i < n_runs; ++i) {
     if (runs_[i].parent != i) {
       continue;
     }
     const Blob& b = blobs_[i];
-    if (b.area < min_area || b.area > max_area || (b.on_edge && params_.reject_edge_blobs)) {
-      continue;
+    if (b.area < min_area) {
+      continue;  // noise
     }
     Candidate c;
     c.u = static_cast<float>(b.sum_x / b.area);
@@ -256,21 +260,24 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
     c.radius = std::sqrt(b.max_d2) + 0.5F;  // pixel centres -> pixel edges
     c.area = static_cast<float>(b.area);
     c.roundness = std::min(1.0F, c.area / (kPi * c.radius * c.radius));
-    if (c.roundness < params_.min_roundness) {
-      continue;
-    }
     c.edge_distance = std::min(std::min(c.u, static_cast<float>(w - 1) - c.u),
                                std::min(c.v, static_cast<float>(gray.rows - 1) - c.v)) -
                       c.radius;
     c.mean = static_cast<float>(b.sum_i / b.area);
-    c.contrast = c.mean - ringMean(gray, c.u, c.v, c.radius + kRingGap);
-    if (c.contrast < params_.min_contrast) {
-      continue;
+    bool ok = b.area <= max_area && !(b.on_edge && params_.reject_edge_blobs) &&
+              c.roundness >= params_.min_roundness;
+    if (ok) {
+      c.contrast = c.mean - ringMean(gray, c.u, c.v, c.radius + kRingGap);
+      ok = c.contrast >= params_.min_contrast;
     }
     const Angles a = camera_.pixelToAngles(c.u, c.v);
     c.theta_x = a.theta_x;
     c.theta_y = a.theta_y;
-    scratch_.push_back(c);
+    if (ok) {
+      scratch_.push_back(c);
+    } else if (rejected_.size() < kMaxRejected) {
+      rejected_.push_back(c);
+    }
   }
   const auto max_c = static_cast<std::size_t>(params_.max_candidates);
   if (scratch_.size() > max_c) {

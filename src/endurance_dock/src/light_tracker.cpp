@@ -124,6 +124,24 @@ int LightTracker::covered(int ti, const std::vector<Candidate>& candidates, int 
   return -1;
 }
 
+int LightTracker::obscured(int ti, const std::vector<Candidate>& rejected) const {
+  const Track& t = tracks_[ti];
+  const float ratio = static_cast<float>(params_.max_size_ratio);
+  for (std::size_t k = 0; k < rejected.size(); ++k) {
+    const Candidate& c = rejected[k];
+    if ((c.radius + 0.5F) * ratio < t.radius + 0.5F) {
+      continue;  // much smaller: a glare on a dark lamp does not hide the lamp
+    }
+    const float du = c.u - t.u;
+    const float dv = c.v - t.v;
+    const float reach = std::max(c.radius, t.radius) + 1.0F;
+    if (du * du + dv * dv <= reach * reach) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
 int LightTracker::score(int ti) const {
   const Track& t = tracks_[ti];
   const int cap = params_.history_capacity;
@@ -185,7 +203,8 @@ int LightTracker::allocateTrack(double stamp) {
   return slot;
 }
 
-Target LightTracker::update(const std::vector<Candidate>& candidates, double stamp) {
+Target LightTracker::update(const std::vector<Candidate>& candidates, double stamp,
+                            const std::vector<Candidate>* rejected) {
   if (!std::isfinite(stamp) || (have_stamp_ && stamp < last_stamp_)) {
     reset();
     if (!std::isfinite(stamp)) {
@@ -265,9 +284,12 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.last_seen = stamp;
     }
     const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
-    if (cover >= 0) {
-      // Hidden inside a larger light: ride along with it, record nothing.
-      const Candidate& c = candidates[cover];
+    const int obscure =
+        t.seen_now || cover >= 0 || rejected == nullptr ? -1 : obscured(ti, *rejected);
+    if (cover >= 0 || obscure >= 0) {
+      // Hidden inside a larger light, or on a blob that failed a gate: ride along with it and
+      // record nothing.
+      const Candidate& c = cover >= 0 ? candidates[cover] : (*rejected)[obscure];
       t.u = c.u;
       t.v = c.v;
       t.theta_x = c.theta_x;

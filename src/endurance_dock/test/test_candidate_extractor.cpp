@@ -161,3 +161,24 @@ TEST(CandidateExtractor, DropsBlobsCutByTheImageEdge) {
   EXPECT_NEAR(cs[0].u, 30.0, 0.3);
   EXPECT_NEAR(cs[0].edge_distance, 30.0 - cs[0].radius, 0.5);
 }
+
+TEST(CandidateExtractor, ReportsRejectedBlobs) {
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(40));
+  cv::rectangle(img, cv::Rect(300, 300, 100, 100), cv::Scalar(255), cv::FILLED);  // too large
+  cv::line(img, cv::Point(50, 50), cv::Point(150, 60), cv::Scalar(255), 3);       // streak
+  drawSpot(&img, Spot{200, 200, 5, 255});                                         // accepted
+  ExtractorParams p;
+  p.max_area = 2000;
+  CandidateExtractor ex(p);
+  std::vector<Candidate> cs;
+  ASSERT_TRUE(ex.extract(img, &cs));
+  ASSERT_EQ(cs.size(), 1U);
+  ASSERT_EQ(ex.rejected().size(), 2U);
+  bool square = false, streak = false;
+  for (const Candidate& r : ex.rejected()) {
+    square = square || (std::fabs(r.u - 349.5) < 0.5 && r.area > 9000);
+    streak = streak || (r.roundness < 0.3 && std::fabs(r.u - 100.0) < 2.0);
+  }
+  EXPECT_TRUE(square);
+  EXPECT_TRUE(streak);
+}

@@ -47,7 +47,7 @@ RunStats runScene(const endurance_dock::synthetic::SceneParams& sp, double rate)
     const double t = i / rate;
     const auto f = scene.render(t);
     EXPECT_TRUE(ex.extract(f.image, &cs));
-    const Target tg = tracker.update(cs, t);
+    const Target tg = tracker.update(cs, t, &ex.rejected());
     ++s.frames;
     if (first_lit < 0.0 && f.lamp_on) {
       first_lit = t;
@@ -241,7 +241,7 @@ TEST(LightTracker, WithoutTheSizeGateTheGlareHidesTheLamp) {
   for (int i = 0; i < 48; ++i) {
     const auto f = scene.render(i / 6.0);
     ex.extract(f.image, &cs);
-    found_with = with_gate.update(cs, i / 6.0).found || found_with;
+    found_with = with_gate.update(cs, i / 6.0, &ex.rejected()).found || found_with;
     found_without = without_gate.update(cs, i / 6.0).found || found_without;
   }
   EXPECT_TRUE(found_with);
@@ -272,4 +272,37 @@ TEST(LightTracker, ALightLeavingTheViewIsNotUnseen) {
     found = inner.update(cs, i / 6.0).found || found;
   }
   EXPECT_TRUE(found);
+}
+
+TEST(LightTracker, AGrowingPatchCrossingAGateIsNotABlink) {
+  // A sun patch whose area crosses max_area every other frame: the extractor rejects it then,
+  // and the tracker, told of the rejected blob, does not count those frames as unseen.
+  LightTracker with_rejected;
+  LightTracker without_rejected;
+  bool found_with = false;
+  bool found_without = false;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<Candidate> cs;
+    std::vector<Candidate> rejected;
+    Candidate patch = cand(0.1, 0.1, 40);
+    (i % 2 == 0 ? cs : rejected).push_back(patch);
+    found_with = with_rejected.update(cs, i / 6.0, &rejected).found || found_with;
+    found_without = without_rejected.update(cs, i / 6.0).found || found_without;
+  }
+  EXPECT_FALSE(found_with);
+  EXPECT_TRUE(found_without);  // the failure the rejected list prevents
+  // A much smaller rejected blob does not hide a blinking lamp.
+  LightTracker lamp;
+  bool found_lamp = false;
+  for (int i = 0; i < 30; ++i) {
+    std::vector<Candidate> cs;
+    std::vector<Candidate> rejected;
+    if (i % 4 < 2) {
+      cs.push_back(cand(0.0, 0.0, 8));
+    } else {
+      rejected.push_back(cand(0.0, 0.0, 1));  // e.g. a blurred glare failing roundness
+    }
+    found_lamp = lamp.update(cs, i / 6.0, &rejected).found || found_lamp;
+  }
+  EXPECT_TRUE(found_lamp);
 }

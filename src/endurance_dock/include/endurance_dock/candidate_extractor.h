@@ -60,6 +60,10 @@ class CandidateExtractor {
   /// the image is not CV_8UC1 or has more bright runs than max_runs.
   bool extract(const cv::Mat& gray, std::vector<Candidate>* out);
 
+  /// Blobs of the last image (at least min_area) that failed the size, roundness, contrast or
+  /// edge gates: something bright is there, so a track on it is not "unseen". contrast is 0.
+  const std::vector<Candidate>& rejected() const { return rejected_; }
+
   /// Threshold used on the last image (differs from params().threshold when adaptive). [grey]
   int lastThreshold() const { return last_threshold_; }
 
@@ -89,6 +93,7 @@ class CandidateExtractor {
   std::vector<Run> runs_;
   std::vector<Blob> blobs_;  // indexed by root run
   std::vector<Candidate> scratch_;
+  std::vector<Candidate> rejected_;
   int last_threshold_ = 0;
 };
 

@@ -64,7 +64,11 @@ class LightTracker {
   explicit LightTracker(const TrackerParams& params = TrackerParams());
 
   /// stamp: image time [s]. A stamp earlier than the previous one (a replay restarting) resets.
-  Target update(const std::vector<Candidate>& candidates, double stamp);
+  /// rejected: the extractor's rejected blobs (optional): an unmatched track on one of similar
+  /// or larger size is obscured, not unseen (a sun patch crossing the area or roundness gate
+  /// as it grows does not blink).
+  Target update(const std::vector<Candidate>& candidates, double stamp,
+                const std::vector<Candidate>* rejected = nullptr);
   void reset();
 
   const TrackerParams& params() const { return params_; }
@@ -104,6 +108,7 @@ class LightTracker {
   int score(int ti) const;
   /// Index of a much larger candidate whose circle holds the track, or -1.
   int covered(int ti, const std::vector<Candidate>& candidates, int nc) const;
+  int obscured(int ti, const std::vector<Candidate>& rejected) const;
   void expire(int ti, double now);
   int allocateTrack(double stamp);
 

@@ -103,7 +103,8 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     if (!extractor_->extract(gray->image, &candidates_)) {
       NODELET_WARN_THROTTLE(5.0, "light_detector: image rejected (too many bright runs)");
     }
-    const Target t = tracker_->update(candidates_, image->header.stamp.toSec());
+    const Target t =
+        tracker_->update(candidates_, image->header.stamp.toSec(), &extractor_->rejected());
 
     endurance_msgs::LightTarget msg;
     msg.header = image->header;

@@ -148,7 +148,8 @@ int evaluateBag(const BagEvaluationOptions& o, TableOne* table, std::ostream& er
       ++bad_images;
       candidates.clear();
     }
-    const Target t = tracker.update(candidates, 1e-9 * static_cast<double>(a.stamp_ns));
+    const Target t =
+        tracker.update(candidates, 1e-9 * static_cast<double>(a.stamp_ns), &extractor.rejected());
     a.found = t.found;
     a.u = t.u;
     a.v = t.v;
