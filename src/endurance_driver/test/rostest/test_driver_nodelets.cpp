@@ -405,7 +405,18 @@ TEST(DriverNodelets, CameraFromVideoFileWithCalibration) {
   const auto info = infos.get().front();
   EXPECT_DOUBLE_EQ(info.K[0], 50.0);
   EXPECT_DOUBLE_EQ(info.K[2], 32.0);
-  EXPECT_EQ(info.header.stamp, images.get().front().header.stamp);
+  // Image and camera_info of a frame share the stamp (the two subscriptions may start on
+  // different frames, so wait until some frame has been seen on both).
+  EXPECT_TRUE(waitFor([&] {
+    for (const auto& i : infos.get()) {
+      for (const auto& im : images.get()) {
+        if (im.header.stamp == i.header.stamp) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }));
 }
 
 }  // namespace
