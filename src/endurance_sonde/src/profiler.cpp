@@ -460,6 +460,7 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
   const double cable_limit = config_.spool.cable_length - config_.cable_reserve;
   switch (phase_) {
     case Phase::ICE_PICK_CHECK: {
+      turn_note_.clear();
       const bool stable = vehicle_.valid && vehicle_.ice_picked &&
                           (t - vehicle_.stamp) <= config_.vehicle_timeout &&
                           std::fabs(vehicle_.depth_rate) <= config_.ice_pick_max_depth_rate;
@@ -546,6 +547,15 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
         result_.final_height_sigma = est.height_sigma;
         result_.final_estimator_state = est.state;
         turn_payout_ = spooler.payout;
+        turn_note_.clear();
+        if (est.height > goal_.target_height + 2.0 * config_.arrive_tolerance) {
+          std::ostringstream os;
+          os.precision(3);
+          os << "; turned at " << est.height << " m above the bottom instead of "
+             << goal_.target_height << " m: height estimate " << toString(est.state)
+             << " with sigma " << est.height_sigma << " m kept the safety margin";
+          turn_note_ = os.str();
+        }
         if (payout_limited_) {
           pending_outcome_ = Outcome::ABORTED_PAYOUT_LIMIT;
           pending_message_ = "max_payout reached before the target height";
@@ -596,8 +606,9 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
       if (spooler.payout <= config_.stow_tolerance && tracker_.atRest(1e-3, 0.0)) {
         const Outcome outcome =
             pending_outcome_ == Outcome::NONE ? Outcome::SUCCEEDED : pending_outcome_;
-        finish(outcome, pending_outcome_ == Outcome::NONE ? "cast complete, sonde stowed"
-                                                          : pending_message_ + "; sonde stowed");
+        finish(outcome, (pending_outcome_ == Outcome::NONE ? "cast complete, sonde stowed"
+                                                           : pending_message_ + "; sonde stowed") +
+                            turn_note_);
         return SpoolCommandOut();
       }
       return cmd;

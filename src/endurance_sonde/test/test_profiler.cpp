@@ -234,6 +234,7 @@ TEST(Profiler, LongTotalDropoutFallsBackToPriorSlowsAndKeepsMargin) {
   // Stop height = max(1.0, clearance + 3 sigma) with sigma ~0.3 m: the margin is kept.
   EXPECT_GT(height_at_turn, sim.config.min_clearance + 3 * 0.3 - 0.05);
   EXPECT_NEAR(r.final_height, sim.config.min_clearance + 3 * r.final_height_sigma, 0.05);
+  EXPECT_NE(r.message.find("DEAD_RECKONING_ON_PRIOR"), std::string::npos) << r.message;
   EXPECT_NEAR(sim.payout, 0.0, 0.03);
 }
 

@@ -231,6 +231,7 @@ class Profiler {
   bool payout_limited_ = false;
   Outcome pending_outcome_ = Outcome::NONE;
   std::string pending_message_;
+  std::string turn_note_;  // why the turn-around was above the target height, if it was
   double manual_target_ = 0.0;
   double manual_speed_ = 0.0;
   bool manual_to_depth_ = false;
