@@ -1,6 +1,6 @@
 #include <ros/ros.h>
 
-#include "endurance_sim/lake_sim_ros.h"
+#include "lake_sim_ros.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "lake_sim");

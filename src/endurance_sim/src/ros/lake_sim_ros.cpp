@@ -1,4 +1,4 @@
-#include "endurance_sim/lake_sim_ros.h"
+#include "lake_sim_ros.h"
 
 #include <endurance_msgs/ContactState.h>
 #include <geometry_msgs/TransformStamped.h>
