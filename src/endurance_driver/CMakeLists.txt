@@ -119,6 +119,8 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
   add_rostest_gtest(test_driver_nodelets test/rostest/driver_nodelets.test
     test/rostest/test_driver_nodelets.cpp)
+  target_compile_definitions(test_driver_nodelets PRIVATE
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   target_include_directories(test_driver_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
     ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(test_driver_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES}

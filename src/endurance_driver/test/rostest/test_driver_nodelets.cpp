@@ -3,7 +3,9 @@
 // reconnects after the device cuts the link without losing a frame sent after it.
 #include <arpa/inet.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <endurance_msgs/Dvl.h>
 #include <endurance_msgs/RawData.h>
+#include <endurance_msgs/SondeSample.h>
 #include <endurance_msgs/SpoolerCommand.h>
 #include <endurance_msgs/SpoolerState.h>
 #include <endurance_msgs/UsblFix.h>
@@ -17,6 +19,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -32,7 +35,9 @@
 
 #include "endurance_driver/protocol/ascii_util.h"
 #include "endurance_driver/protocol/copley.h"
+#include "endurance_driver/protocol/mip.h"
 #include "endurance_driver/protocol/paroscientific.h"
+#include "endurance_driver/protocol/sonde.h"
 
 namespace {
 
@@ -417,6 +422,80 @@ TEST(DriverNodelets, CameraFromVideoFileWithCalibration) {
     }
     return false;
   }));
+}
+
+TEST(DriverNodelets, DvlReplaysARealRecordingFromAFile) {
+  ros::NodeHandle nh;
+  Collector<endurance_msgs::Dvl> dvl(nh, "dvl/data");
+  ASSERT_TRUE(loadNodelet("/dvl", "endurance_driver/dvl",
+                          {{"uri", std::string("file://") + TEST_DATA_DIR +
+                                       "/pd0/adcp_auv_51.pd0?rate=1&baud=115200&loop=1"}}));
+  // The file loops every ~2 s; wait for its first ensemble (number 14).
+  endurance_msgs::Dvl first;
+  ASSERT_TRUE(waitFor([&] {
+    for (const auto& m : dvl.get()) {
+      if (m.ensemble_number == 14) {
+        first = m;
+        return true;
+      }
+    }
+    return false;
+  }));
+  EXPECT_TRUE(first.bottom_lock);
+  EXPECT_EQ(first.coordinate_mode, endurance_msgs::Dvl::COORDINATE_SHIP);
+  EXPECT_NEAR(first.velocity.x, 0.137, 1e-9);
+  EXPECT_NEAR(first.velocity.y, -0.058, 1e-9);
+  EXPECT_NEAR(first.range[0], 14.23, 1e-9);
+  EXPECT_EQ(first.num_good_beams, 4);
+  EXPECT_NEAR(first.instrument_time.toSec(), 3627998275.94 - 2208988800.0, 0.006);
+  EXPECT_EQ(first.header.frame_id, "dvl_link");
+}
+
+TEST(DriverNodelets, AhrsOverTcpPublishesRep145Imu) {
+  ros::NodeHandle nh;
+  Collector<sensor_msgs::Imu> imu(nh, "imu/data");
+  TcpDevice dev(0);
+  ASSERT_TRUE(loadNodelet("/ahrs", "endurance_driver/ahrs",
+                          {{"uri", "tcp://127.0.0.1:" + std::to_string(dev.port())}}));
+  ASSERT_TRUE(dev.accept());
+  ros::WallDuration(0.5).sleep();
+  endurance_driver::protocol::mip::AhrsSample s;
+  s.has_quaternion = s.has_gyro = s.has_accel = true;
+  s.quaternion = {1.0, 0.0, 0.0, 0.0};  // level, facing north
+  s.gyro = {0.0, 0.0, 0.1};             // turning right (FRD z down)
+  s.accel = {0.0, 0.0, -9.80665};
+  const auto bytes = endurance_driver::protocol::mip::encodeAhrs(s);
+  for (int i = 0; i < 5; ++i) {
+    dev.send(std::string(bytes.begin(), bytes.end()));
+  }
+  ASSERT_TRUE(waitFor([&] { return imu.size() >= 5; }));
+  const auto m = imu.get().front();
+  EXPECT_NEAR(std::fabs(m.orientation.w), M_SQRT1_2, 1e-6);  // yaw +90 deg in ENU
+  EXPECT_NEAR(std::fabs(m.orientation.z), M_SQRT1_2, 1e-6);
+  EXPECT_NEAR(m.angular_velocity.z, -0.1, 1e-6);  // right turn = negative yaw rate in FLU
+  EXPECT_NEAR(m.linear_acceleration.z, 9.80665, 1e-4);
+  EXPECT_GT(m.orientation_covariance[0], 0.0);
+}
+
+TEST(DriverNodelets, SondeOverTcpInConfiguredColumnOrder) {
+  ros::NodeHandle nh;
+  Collector<endurance_msgs::SondeSample> samples(nh, "sonde/sample");
+  TcpDevice dev(0);
+  const std::string columns = "depth:m,temperature:degC,conductivity:mS/cm,pressure:dbar,ph";
+  ASSERT_TRUE(loadNodelet(
+      "/sonde", "endurance_driver/sonde",
+      {{"uri", "tcp://127.0.0.1:" + std::to_string(dev.port())}, {"columns", columns}}));
+  ASSERT_TRUE(dev.accept());
+  ros::WallDuration(0.5).sleep();
+  dev.send("7.5,0.25,0.6,17.6,8.1\r\n");
+  ASSERT_TRUE(waitFor([&] { return samples.size() >= 1; }));
+  const auto m = samples.get().front();
+  EXPECT_DOUBLE_EQ(m.depth, 7.5);
+  EXPECT_DOUBLE_EQ(m.temperature, 0.25);
+  EXPECT_DOUBLE_EQ(m.conductivity, 0.06);
+  EXPECT_DOUBLE_EQ(m.pressure, 176000.0);
+  EXPECT_DOUBLE_EQ(m.ph, 8.1);
+  EXPECT_TRUE(std::isnan(m.chlorophyll));
 }
 
 }  // namespace
