@@ -433,3 +433,23 @@ TEST(Pd0, VehicleVelocityFromShipCoordinatesIsFlu) {
 
 }  // namespace
 }  // namespace endurance_driver
+
+namespace endurance_driver {
+namespace {
+
+TEST(Pd0, BogusHeaderInJunkDoesNotDelayTheNextEnsemble) {
+  // 0x7F7F in junk claiming a 16000-byte ensemble, then a real one: the real one must come out
+  // of feed() at once, not after 16 kB more bytes (or only at finish()).
+  Bytes stream = {0x7F, 0x7F, 0x80, 0x3E, 0x00, 0x02, 0x0A, 0x00, 0x40, 0x00, 0x11, 0x22};
+  const Bytes good = test::readFile(test::dataPath("pd0/adcp_auv_51.pd0"));
+  const std::size_t first_len = static_cast<std::size_t>(good[2] | (good[3] << 8)) + 2;
+  stream.insert(stream.end(), good.begin(), good.begin() + first_len);
+  pd0::Pd0Parser parser;
+  std::vector<pd0::Ensemble> out;
+  parser.feed(stream.data(), stream.size(), out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].variable.ensemble_number, 14u);
+}
+
+}  // namespace
+}  // namespace endurance_driver

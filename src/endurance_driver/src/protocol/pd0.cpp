@@ -419,6 +419,28 @@ void Pd0Parser::parse(std::vector<Ensemble>& out, bool flushing) {
       drop(1);
       continue;
     }
+    // Reject a bogus header (a 0x7F7F pair inside junk) as early as the bytes allow, rather
+    // than waiting for the length it claims: offsets must increase inside the ensemble and
+    // the first data type must be the fixed leader.
+    bool bogus = false;
+    const std::size_t header_len = 6 + 2 * num_types;
+    if (buf_.size() >= header_len) {
+      std::size_t prev = 0;
+      for (std::size_t i = 0; i < num_types && !bogus; ++i) {
+        const std::size_t off = u16(p + 6 + 2 * i);
+        bogus = off < header_len || off + 2 > nbytes || off <= prev;
+        prev = off;
+      }
+      const std::size_t first = u16(p + 6);
+      if (!bogus && buf_.size() >= first + 2) {
+        bogus = u16(p + first) != kFixedLeaderId;
+      }
+    }
+    if (bogus) {
+      hunting_ = false;
+      drop(1);
+      continue;
+    }
     if (buf_.size() < nbytes + 2) {
       if (!flushing) {
         return;  // wait for the rest of the ensemble

@@ -13,6 +13,8 @@
 //   Checksum: the modulo-65536 sum of every byte of the ensemble (header included), sent
 //     little-endian right after it. All multi-byte values are little-endian.
 // Unknown data types (correlation, echo intensity, percent good, vendor blocks) are skipped.
+// The framer requires the first data type to be the fixed leader (as every PD0 ensemble has)
+// and increasing offsets, which rejects a 0x7F7F pair in junk before its claimed length.
 // Velocities are in the coordinate frame the fixed leader's EX byte says (beam, instrument,
 // ship or earth); this file does not rotate them.
 #pragma once
