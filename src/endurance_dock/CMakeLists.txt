@@ -9,6 +9,7 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   actionlib
   cv_bridge
+  dynamic_reconfigure
   endurance_msgs
   image_transport
   nav_msgs
@@ -21,10 +22,13 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 
+generate_dynamic_reconfigure_options(cfg/LightDetector.cfg)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS actionlib cv_bridge endurance_msgs image_transport nav_msgs nodelet pluginlib rosbag
+  CATKIN_DEPENDS actionlib cv_bridge dynamic_reconfigure endurance_msgs image_transport nav_msgs
+                 nodelet pluginlib rosbag
                  roscpp sensor_msgs
   DEPENDS EIGEN3 OpenCV
 )
@@ -47,7 +51,7 @@ target_link_libraries(${PROJECT_NAME}_core ${OpenCV_LIBRARIES})
 add_library(${PROJECT_NAME}_nodelets src/nodelets/light_detector_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
+add_dependencies(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 # evaluate_tracker: Table I from a bag and hand labels.
 add_library(${PROJECT_NAME}_bag_evaluation src/tools/bag_evaluation.cpp)

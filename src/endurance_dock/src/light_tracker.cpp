@@ -61,6 +61,18 @@ void LightTracker::reset() {
   current_target_ = 0;
 }
 
+void LightTracker::setGates(double match_gate, double max_size_ratio, int score_threshold) {
+  TrackerParams p = params_;
+  p.match_gate = match_gate;
+  p.max_size_ratio = max_size_ratio;
+  p.score_threshold = score_threshold;
+  const std::string error = p.validate();
+  if (!error.empty()) {
+    throw std::invalid_argument(error);
+  }
+  params_ = p;
+}
+
 int LightTracker::numTracks() const {
   return static_cast<int>(
       std::count_if(tracks_.begin(), tracks_.end(), [](const Track& t) { return t.active; }));

@@ -6,6 +6,8 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <cv_bridge/cv_bridge.h>
+#include <dynamic_reconfigure/IntParameter.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <endurance_msgs/DockAction.h>
 #include <endurance_msgs/LightTarget.h>
 #include <endurance_msgs/VelocitySetpoint.h>
@@ -15,6 +17,7 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 
@@ -26,6 +29,29 @@ struct Truth {
   bool lamp_on;
   double u, v;
 };
+
+// Publishes blank frames until the detector answers one (both image and camera_info
+// connections are up); returns false after 10 s.
+bool warmUp(image_transport::CameraPublisher* pub, ros::Time stamp,
+            const std::function<bool()>& answered) {
+  sensor_msgs::CameraInfo info;
+  info.width = 640;
+  info.height = 480;
+  info.K = {500.0, 0.0, 319.5, 0.0, 500.0, 239.5, 0.0, 0.0, 1.0};
+  cv_bridge::CvImage img;
+  img.encoding = sensor_msgs::image_encodings::MONO8;
+  img.image = cv::Mat(480, 640, CV_8UC1, cv::Scalar(50));
+  for (int i = 0; i < 100; ++i) {
+    img.header.stamp = stamp + ros::Duration(0.01 * i);
+    info.header = img.header;
+    pub->publish(*img.toImageMsg(), info);
+    ros::Duration(0.1).sleep();
+    if (answered()) {
+      return true;
+    }
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -44,6 +70,14 @@ TEST(DockNodes, DetectorFindsTheBlinkingLight) {
     ros::Duration(0.1).sleep();
   }
   ASSERT_GT(pub.getNumSubscribers(), 0U);
+  ASSERT_TRUE(warmUp(&pub, ros::Time(1000, 0), [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return !targets.empty();
+  }));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    targets.clear();
+  }
   endurance_dock::synthetic::SceneParams sp;
   sp.blink_hz = 1.2;
   endurance_dock::synthetic::Scene scene(sp);
@@ -122,6 +156,41 @@ TEST(DockNodes, DockServerRejectsWithoutNavigationAndHovers) {
   EXPECT_EQ(setpoints.back().surge, 0.0);
   EXPECT_EQ(setpoints.back().sway, 0.0);
   EXPECT_EQ(setpoints.back().depth_mode, endurance_msgs::VelocitySetpoint::DEPTH_MODE_HOLD);
+}
+
+TEST(DockNodes, DetectorThresholdUnderDynamicReconfigure) {
+  ros::NodeHandle nh;
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::IntParameter p;
+  p.name = "score_threshold";
+  p.value = 6;
+  srv.request.config.ints.push_back(p);
+  ASSERT_TRUE(ros::service::waitForService("light_detector/set_parameters", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::call("light_detector/set_parameters", srv));
+  bool applied = false;
+  for (const auto& q : srv.response.config.ints) {
+    applied = applied || (q.name == "score_threshold" && q.value == 6);
+  }
+  EXPECT_TRUE(applied);
+  image_transport::ImageTransport it(nh);
+  image_transport::CameraPublisher pub = it.advertiseCamera("camera_up/image_raw", 5);
+  std::mutex mutex;
+  std::vector<int> thresholds;
+  ros::Subscriber sub = nh.subscribe<endurance_msgs::LightTarget>(
+      "light_target", 10, [&](const endurance_msgs::LightTarget::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        thresholds.push_back(m->threshold);
+      });
+  for (int i = 0; i < 100 && (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0); ++i) {
+    ros::Duration(0.1).sleep();
+  }
+  ASSERT_TRUE(warmUp(&pub, ros::Time(3000, 0), [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return !thresholds.empty();
+  }));
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_FALSE(thresholds.empty());
+  EXPECT_EQ(thresholds.back(), 6);
 }
 
 int main(int argc, char** argv) {

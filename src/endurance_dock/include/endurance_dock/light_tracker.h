@@ -70,6 +70,9 @@ class LightTracker {
   Target update(const std::vector<Candidate>& candidates, double stamp,
                 const std::vector<Candidate>* rejected = nullptr);
   void reset();
+  /// Changes the gates and threshold while running (the rest of the parameters size the
+  /// buffers). Throws std::invalid_argument, leaving the parameters unchanged, when invalid.
+  void setGates(double match_gate, double max_size_ratio, int score_threshold);
 
   const TrackerParams& params() const { return params_; }
   int numTracks() const;

@@ -3,6 +3,8 @@
 // while someone subscribes. A thin wrapper over CandidateExtractor and LightTracker.
 
 #include <cv_bridge/cv_bridge.h>
+#include <dynamic_reconfigure/server.h>
+#include <endurance_dock/LightDetectorConfig.h>
 #include <endurance_msgs/LightTarget.h>
 #include <image_transport/image_transport.h>
 #include <nodelet/nodelet.h>
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,10 +58,46 @@ class LightDetectorNodelet : public nodelet::Nodelet {
       NODELET_FATAL("light_detector: bad parameter: %s; the detector stays inactive", e.what());
       return;
     }
+    // Thresholds under dynamic_reconfigure, starting from the parameters read above.
+    reconfigure_ =
+        std::make_unique<dynamic_reconfigure::Server<LightDetectorConfig>>(reconfigure_mutex_, pnh);
+    LightDetectorConfig initial;
+    initial.threshold = ep.threshold;
+    initial.adaptive_offset = ep.adaptive_offset;
+    initial.min_area = ep.min_area;
+    initial.max_area = ep.max_area;
+    initial.min_roundness = ep.min_roundness;
+    initial.min_contrast = ep.min_contrast;
+    initial.match_gate = tp.match_gate;
+    initial.max_size_ratio = tp.max_size_ratio;
+    initial.score_threshold = tp.score_threshold;
+    {
+      std::lock_guard<boost::recursive_mutex> lock(reconfigure_mutex_);
+      reconfigure_->updateConfig(initial);
+    }
+    reconfigure_->setCallback(
+        [this](LightDetectorConfig& config, uint32_t) { onReconfigure(config); });
     it_ = std::make_unique<image_transport::ImageTransport>(nh);
     target_pub_ = nh.advertise<endurance_msgs::LightTarget>("light_target", 10);
     debug_pub_ = it_->advertise("light_debug", 1);
     sub_ = it_->subscribeCamera("image_raw", 2, &LightDetectorNodelet::onImage, this);
+  }
+
+  void onReconfigure(const LightDetectorConfig& config) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ExtractorParams ep = extractor_->params();
+    ep.threshold = config.threshold;
+    ep.adaptive_offset = config.adaptive_offset;
+    ep.min_area = config.min_area;
+    ep.max_area = config.max_area;
+    ep.min_roundness = config.min_roundness;
+    ep.min_contrast = config.min_contrast;
+    try {
+      extractor_->setParams(ep);
+      tracker_->setGates(config.match_gate, config.max_size_ratio, config.score_threshold);
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("light_detector: reconfigure rejected: %s", e.what());
+    }
   }
 
   void updateCamera(const sensor_msgs::CameraInfo& info) {
@@ -91,6 +130,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
 
   void onImage(const sensor_msgs::ImageConstPtr& image,
                const sensor_msgs::CameraInfoConstPtr& info) {
+    std::lock_guard<std::mutex> lock(mutex_);  // against a reconfigure in between
     updateCamera(*info);
     cv_bridge::CvImageConstPtr gray;
     try {
@@ -142,6 +182,9 @@ class LightDetectorNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<CandidateExtractor> extractor_;
   std::unique_ptr<LightTracker> tracker_;
+  std::mutex mutex_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<LightDetectorConfig>> reconfigure_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraSubscriber sub_;
   image_transport::Publisher debug_pub_;
