@@ -6,9 +6,6 @@ JOBS ?= 2
 RVIZ ?= 0
 RTF ?= 1.0
 FUZZ_SECONDS ?= 60
-CATKIN := source scripts/env.sh && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-          -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON -DCATKIN_WHITELIST_PACKAGES="" \
-          -DCATKIN_BLACKLIST_PACKAGES=""
 
 .PHONY: all deps build test run bench fuzz format lint clean
 
@@ -18,15 +15,14 @@ deps:
 	@bash scripts/deps.sh
 
 build: deps
-	@$(CATKIN) -j$(JOBS) > build.log 2>&1 || { tail -n 60 build.log; echo "build failed: see build.log"; exit 1; }
-	@echo "build: ok (log in build.log)"
+	@JOBS=$(JOBS) bash scripts/build.sh
 
 # Lint, unit tests (gtest), node tests (rostest), launch-file checks, a short fuzz run and the
 # system tests; ends with one line `N passed, M failed`.
 test: build
 	@bash scripts/run_tests.sh
 
-# The default simulated mission: the lake, the vehicle, its drivers against the device emulators.
+# The default simulated mission: the lake and the vehicle under its controller (launch/sim.launch).
 run: build
 	@source scripts/env.sh && source devel/setup.bash && \
 	  roslaunch launch/sim.launch rviz:=$(if $(filter 1 true yes,$(RVIZ)),true,false) real_time_factor:=$(RTF)
