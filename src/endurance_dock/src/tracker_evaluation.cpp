@@ -124,29 +124,29 @@ TableOne evaluateTracker(const std::vector<FrameAnswer>& answers,
       dt = 1e-9 * static_cast<double>(a.stamp_ns - answers[i - 1].stamp_ns);
     }
     const auto it = by_stamp.find(a.stamp_ns);
-    if (it == by_stamp.end()) {
-      in_drop = in_mis = false;
-      continue;
+    const LabelRow* l = it == by_stamp.end() ? nullptr : it->second;
+    n_matched += l != nullptr ? 1 : 0;
+    if (!labelled_seen && l != nullptr && l->has_target) {
+      labelled_seen = true;
+      first_label_ns = a.stamp_ns;
     }
-    ++n_matched;
-    const LabelRow& l = *it->second;
-    if (!l.has_target) {
+    // Acquisition: every image from the first label on (lit or not) until the first target.
+    if (labelled_seen && !acquired) {
+      if (a.found) {
+        acquired = true;
+        t.acquisition_frames = acquisition_frames;
+        t.acquisition_time = 1e-9 * static_cast<double>(a.stamp_ns - first_label_ns);
+      } else {
+        ++acquisition_frames;
+      }
+    }
+    if (l == nullptr || !l->has_target) {
       in_drop = in_mis = false;
       continue;
     }
     ++t.labelled_frames;
-    if (!labelled_seen) {
-      labelled_seen = true;
-      first_label_ns = a.stamp_ns;
-    }
     if (!acquired) {
-      if (!a.found) {
-        ++acquisition_frames;
-        continue;
-      }
-      acquired = true;
-      t.acquisition_frames = acquisition_frames;
-      t.acquisition_time = 1e-9 * static_cast<double>(a.stamp_ns - first_label_ns);
+      continue;
     }
     if (!a.found) {
       if (!in_drop) {
@@ -158,7 +158,7 @@ TableOne evaluateTracker(const std::vector<FrameAnswer>& answers,
       continue;
     }
     in_drop = false;
-    const double d = std::hypot(a.u - l.u, a.v - l.v);
+    const double d = std::hypot(a.u - l->u, a.v - l->v);
     sum_all += d;
     ++n_all;
     if (d > gate_px) {

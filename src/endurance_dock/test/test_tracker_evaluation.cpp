@@ -76,3 +76,27 @@ TEST(TrackerEvaluation, TableOneCountsRunsAndTimes) {
   EXPECT_NE(json.find("\"drops\": 1"), std::string::npos) << json;
   EXPECT_NE(endurance_dock::tableText(t).find("misclassifications"), std::string::npos);
 }
+
+TEST(TrackerEvaluation, AcquisitionCountsEveryImageAfterTheFirstLabel) {
+  // Lit, dark, dark, lit...: the tracker identifies the light on a dark frame (index 2).
+  std::vector<LabelRow> labels;
+  std::vector<FrameAnswer> answers;
+  for (int i = 0; i < 6; ++i) {
+    LabelRow l;
+    l.stamp_ns = i * 200000000LL;
+    l.has_target = i % 3 == 0;
+    l.u = l.v = 50.0;
+    labels.push_back(l);
+    FrameAnswer a;
+    a.stamp_ns = l.stamp_ns;
+    a.found = i >= 2;
+    a.u = a.v = 50.0;
+    answers.push_back(a);
+  }
+  const TableOne t = evaluateTracker(answers, labels, 10.0, nullptr);
+  EXPECT_EQ(t.acquisition_frames, 2);
+  EXPECT_NEAR(t.acquisition_time, 0.4, 1e-9);
+  EXPECT_EQ(t.drops, 0);
+  EXPECT_EQ(t.labelled_frames, 2);
+  EXPECT_NEAR(t.mean_px_correct, 0.0, 1e-12);
+}

@@ -29,7 +29,7 @@ struct FrameAnswer {
 struct TableOne {
   int total_frames = 0;
   int labelled_frames = 0;
-  int acquisition_frames = -1;     // labelled frames from the first label to the first target
+  int acquisition_frames = -1;     // images from the first label to the first target
   double acquisition_time = -1.0;  // [s] same, in time (-1 when never acquired)
   int drops = 0;                   // runs of labelled frames after acquisition with no target
   double drop_time = 0.0;          // [s]
