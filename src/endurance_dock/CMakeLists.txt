@@ -9,6 +9,7 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   actionlib
   cv_bridge
+  diagnostic_updater
   dynamic_reconfigure
   endurance_msgs
   image_transport
@@ -27,9 +28,8 @@ generate_dynamic_reconfigure_options(cfg/LightDetector.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS actionlib cv_bridge dynamic_reconfigure endurance_msgs image_transport nav_msgs
-                 nodelet pluginlib rosbag
-                 roscpp sensor_msgs
+  CATKIN_DEPENDS actionlib cv_bridge diagnostic_updater dynamic_reconfigure endurance_msgs
+                 image_transport nav_msgs nodelet pluginlib rosbag roscpp sensor_msgs
   DEPENDS EIGEN3 OpenCV
 )
 

@@ -14,6 +14,7 @@
 
   <depend>actionlib</depend>
   <depend>cv_bridge</depend>
+  <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>endurance_msgs</depend>

@@ -6,6 +6,7 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <cv_bridge/cv_bridge.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <dynamic_reconfigure/IntParameter.h>
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <endurance_msgs/DockAction.h>
@@ -191,6 +192,33 @@ TEST(DockNodes, DetectorThresholdUnderDynamicReconfigure) {
   std::lock_guard<std::mutex> lock(mutex);
   ASSERT_FALSE(thresholds.empty());
   EXPECT_EQ(thresholds.back(), 6);
+}
+
+TEST(DockNodes, DetectorPublishesDiagnostics) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  long images = -1;
+  ros::Subscriber sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        for (const auto& st : m->status) {
+          if (st.name.find("tracker") == std::string::npos) continue;
+          for (const auto& kv : st.values) {
+            if (kv.key == "images") {
+              std::lock_guard<std::mutex> lock(mutex);
+              images = std::stol(kv.value);
+            }
+          }
+        }
+      });
+  for (int i = 0; i < 50; ++i) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (images >= 0) break;
+    }
+    ros::Duration(0.1).sleep();
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_GE(images, 48);  // at least the frames of the first test
 }
 
 int main(int argc, char** argv) {

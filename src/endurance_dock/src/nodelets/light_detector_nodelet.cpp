@@ -3,6 +3,8 @@
 // while someone subscribes. A thin wrapper over CandidateExtractor and LightTracker.
 
 #include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/update_functions.h>
 #include <dynamic_reconfigure/server.h>
 #include <endurance_dock/LightDetectorConfig.h>
 #include <endurance_msgs/LightTarget.h>
@@ -77,6 +79,38 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     }
     reconfigure_->setCallback(
         [this](LightDetectorConfig& config, uint32_t) { onReconfigure(config); });
+    // Diagnostics: image rate, rejected images, and what the tracker holds.
+    double min_rate = 5.0;
+    double max_rate = 60.0;
+    pnh.param("diagnostics/min_rate", min_rate, min_rate);
+    pnh.param("diagnostics/max_rate", max_rate, max_rate);
+    if (!(min_rate > 0.0 && max_rate >= min_rate && max_rate <= 1000.0)) {
+      NODELET_FATAL(
+          "light_detector: diagnostics/min_rate, max_rate = %g, %g Hz must satisfy "
+          "0 < min <= max <= 1000; the detector stays inactive",
+          min_rate, max_rate);
+      return;
+    }
+    min_rate_ = min_rate;
+    max_rate_ = max_rate;
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+    updater_->setHardwareID("upward camera light detector");
+    rate_status_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+        diagnostic_updater::FrequencyStatusParam(&min_rate_, &max_rate_, 0.1, 10));
+    updater_->add(*rate_status_);
+    updater_->add("tracker", [this](diagnostic_updater::DiagnosticStatusWrapper& st) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      st.summary(bad_images_ == 0 ? diagnostic_msgs::DiagnosticStatus::OK
+                                  : diagnostic_msgs::DiagnosticStatus::WARN,
+                 last_found_ ? "blinking light identified" : "no blinking light");
+      st.add("images", images_);
+      st.add("images rejected", bad_images_);
+      st.add("candidates (last image)", candidates_.size());
+      st.add("tracks", tracker_->numTracks());
+      st.add("threshold in use", extractor_->lastThreshold());
+    });
+    diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0),
+                                     [this](const ros::WallTimerEvent&) { updater_->update(); });
     it_ = std::make_unique<image_transport::ImageTransport>(nh);
     target_pub_ = nh.advertise<endurance_msgs::LightTarget>("light_target", 10);
     debug_pub_ = it_->advertise("light_debug", 1);
@@ -138,9 +172,13 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     } catch (const cv_bridge::Exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "light_detector: cannot convert '%s' image: %s",
                              image->encoding.c_str(), e.what());
+      ++bad_images_;
       return;
     }
+    ++images_;
+    rate_status_->tick();
     if (!extractor_->extract(gray->image, &candidates_)) {
+      ++bad_images_;
       NODELET_WARN_THROTTLE(5.0, "light_detector: image rejected (too many bright runs)");
     }
     const Target t =
@@ -161,6 +199,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     msg.num_candidates = static_cast<uint32_t>(candidates_.size());
     msg.num_tracks = static_cast<uint32_t>(tracker_->numTracks());
     target_pub_.publish(msg);
+    last_found_ = t.found;
 
     if (debug_pub_.getNumSubscribers() == 0) {
       return;  // drawing is the costly part: only on demand
@@ -183,6 +222,14 @@ class LightDetectorNodelet : public nodelet::Nodelet {
   std::unique_ptr<CandidateExtractor> extractor_;
   std::unique_ptr<LightTracker> tracker_;
   std::mutex mutex_;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  std::unique_ptr<diagnostic_updater::FrequencyStatus> rate_status_;
+  ros::WallTimer diag_timer_;
+  double min_rate_ = 5.0;   // [Hz]
+  double max_rate_ = 60.0;  // [Hz]
+  uint64_t images_ = 0;
+  uint64_t bad_images_ = 0;
+  bool last_found_ = false;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<LightDetectorConfig>> reconfigure_;
   std::unique_ptr<image_transport::ImageTransport> it_;
