@@ -75,7 +75,7 @@ install(TARGETS dock_server ${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config
+install(DIRECTORY config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -105,6 +105,8 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   # Nodes: the detector nodelet and the Dock action server under rostest.
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   add_rostest_gtest(test_dock_nodes test/dock_nodes.test test/test_dock_nodes.cpp)
   target_include_directories(test_dock_nodes SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_dock_nodes ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})

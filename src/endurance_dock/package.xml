@@ -28,6 +28,7 @@
   <depend>sensor_msgs</depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 
   <export>
