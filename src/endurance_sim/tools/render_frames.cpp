@@ -6,7 +6,9 @@
 //
 // For each ascent DIR/ascent_NNN/ holds frame_NNNNNN.png, labels.csv (`stamp,u,v`, u and v empty
 // where the light is not visible: what a person labelling by hand writes), truth.csv
-// (`stamp,u,v,in_view,lit`) and camera.csv (`width,height,fx,fy,cx,cy`).
+// (`stamp,u,v,in_view,lit`) and camera.csv (`width,height,fx,fy,cx,cy`). The frames can reach
+// the stack through the camera driver: cv::VideoCapture opens DIR/ascent_NNN/frame_%06d.png as
+// an image sequence (with a camera_info YAML holding camera.csv's intrinsics).
 
 #include <opencv2/imgcodecs.hpp>
 
