@@ -6,8 +6,11 @@ set -o pipefail
 cd "$(dirname "$0")/.."
 source scripts/env.sh
 jobs=${JOBS:-2}
+# Packages build with -Wall -Wextra -Werror. GCC 12 at -O2/-O3 reports false 'maybe-uninitialized'
+# warnings inside Eigen's vectorised expression templates; they stay visible as warnings.
 args=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
-      -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES=)
+      -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES=
+      "-DCMAKE_CXX_FLAGS=-Wno-error=maybe-uninitialized")
 fresh=0
 [ -f build/CMakeCache.txt ] && [ -f devel/setup.bash ] || fresh=1
 [ -f devel/setup.bash ] && source devel/setup.bash

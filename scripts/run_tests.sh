@@ -13,19 +13,28 @@ mkdir -p "$results/catkin_lint"
 # 1. catkin_lint, one JUnit test case per package.
 python3 scripts/lint_junit.py "$results/catkin_lint/catkin_lint.xml" src/*/
 
-# 2. gtest, rostest and roslaunch file checks registered by the packages.
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"${JOBS:-2}" run_tests > build/run_tests.log 2>&1
+# 2. gtest, rostest and roslaunch file checks registered by the packages. `-k` keeps going past a
+#    test target that fails to build; such a failure is counted as a failed test case below.
+make -C build -k -j"${JOBS:-2}" run_tests > build/run_tests.log 2>&1
 rc=$?
 if [ $rc -ne 0 ]; then
-  echo "run_tests: catkin_make run_tests exited $rc (see build/run_tests.log)"
-  tail -n 40 build/run_tests.log
+  echo "run_tests: make run_tests exited $rc (see build/run_tests.log)"
+  grep -E "error:|Error [0-9]" build/run_tests.log | head -n 20
+  mkdir -p "$results/build"
+  python3 scripts/junit_fail.py "$results/build/run_tests_build.xml" run_tests_build \
+    test_targets_build build/run_tests.log
 fi
 
 # 3. A short fuzz run of every parser (longer runs: `make fuzz`).
 if [ -x src/endurance_driver/fuzz/run_fuzz.sh ]; then
   bash src/endurance_driver/fuzz/run_fuzz.sh "${FUZZ_TEST_SECONDS:-5}" "$PWD/build/fuzz_short" \
-    > build/fuzz_short.log 2>&1 || echo "fuzz: run_fuzz.sh failed (see build/fuzz_short.log)"
+    > build/fuzz_short.log 2>&1
+  frc=$?
   mkdir -p "$results/fuzz"
+  if [ $frc -ne 0 ]; then
+    echo "fuzz: run_fuzz.sh exited $frc (see build/fuzz_short.log)"
+    python3 scripts/junit_fail.py "$results/fuzz/run_fuzz.xml" fuzz run_fuzz build/fuzz_short.log
+  fi
   cp build/fuzz_short/*.xml "$results/fuzz/" 2>/dev/null || true
 fi
 
