@@ -11,7 +11,9 @@ status=0
 # Frames for the docking detector benchmark come from the simulator's camera renderer.
 if [ -x devel/lib/endurance_sim/render_frames ]; then
   export ENDURANCE_DOCK_FRAMES="$PWD/$out/dock_frames"
-  devel/lib/endurance_sim/render_frames --out "$ENDURANCE_DOCK_FRAMES" > "$out/render_frames.log" 2>&1 \
+  rm -rf "$ENDURANCE_DOCK_FRAMES"
+  devel/lib/endurance_sim/render_frames --out "$ENDURANCE_DOCK_FRAMES" --ascents 30 --rate 0 \
+    --duration 6 > "$out/render_frames.log" 2>&1 \
     || echo "bench: render_frames failed (see $out/render_frames.log)" >&2
 fi
 for exe in devel/lib/*/bench_*; do

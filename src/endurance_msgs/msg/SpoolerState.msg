@@ -12,5 +12,5 @@ float64 payout                   # [m] cable paid out past the fairlead (0 = sto
 float64 payout_rate              # [m/s] positive = paying out (sonde going down)
 float64 motor_current            # [A] actual motor current
 float64 following_error          # [counts] commanded minus actual position
-uint32 fault_register            # Copley event status register bits (0 = no fault)
+uint32 fault_register            # Copley latched fault register (0xA4) bits (0 = no fault)
 bool stowed                      # sonde seated in its cradle (payout ~0 and limit switch)

@@ -72,7 +72,7 @@ class DvlNodelet : public DriverNodelet {
       msg.beam_unit_vec[i].z = dirs[i][2];
       const bool valid = e.has_bottom_track && std::isfinite(b.range[i]);
       msg.beam_valid[i] = valid;
-      msg.range[i] = valid ? b.range[i] : kNaN;
+      msg.range[i] = valid ? protocol::pd0::slantRange(b.range[i], angle) : kNaN;  // along the beam
       msg.range_covar[i] = -1.0;
       msg.beam_velocity[i] =
           (e.fixed.frame() == CoordinateFrame::kBeam && valid) ? b.velocity[i] : kNaN;
@@ -84,7 +84,7 @@ class DvlNodelet : public DriverNodelet {
     }
     msg.num_good_beams = static_cast<std::uint8_t>(good);
     msg.three_beam_solution = e.threeBeamSolution();
-    msg.altitude = protocol::pd0::altitude(e, angle);
+    msg.altitude = protocol::pd0::altitude(e);
     msg.course_gnd = kNaN;
     const bool body_frame = e.fixed.frame() == CoordinateFrame::kShip ||
                             e.fixed.frame() == CoordinateFrame::kInstrument;

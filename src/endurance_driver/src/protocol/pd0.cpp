@@ -270,7 +270,7 @@ std::array<std::array<double, 3>, 4> beamUnitVectorsFlu(double beam_angle) {
   return {{{0.0, -s, -c}, {0.0, s, -c}, {s, 0.0, -c}, {-s, 0.0, -c}}};
 }
 
-double altitude(const Ensemble& e, double beam_angle) {
+double altitude(const Ensemble& e) {
   if (!e.has_bottom_track) {
     return kNaN;
   }
@@ -278,11 +278,15 @@ double altitude(const Ensemble& e, double beam_angle) {
   int n = 0;
   for (double r : e.bottom_track.range) {
     if (std::isfinite(r)) {
-      sum += r * std::cos(beam_angle);
+      sum += r;
       ++n;
     }
   }
   return n > 0 ? sum / n : kNaN;
+}
+
+double slantRange(double vertical_range, double beam_angle) {
+  return vertical_range / std::cos(beam_angle);
 }
 
 bool decodeEnsemble(const std::uint8_t* data, std::size_t n, Ensemble& out, std::string* error) {

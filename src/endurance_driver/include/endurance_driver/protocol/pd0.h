@@ -156,8 +156,14 @@ double beamAngle(const Ensemble& e, double fallback);
 /// (beam 3 forward, 4 aft, 1 starboard, 2 port).
 std::array<std::array<double, 3>, 4> beamUnitVectorsFlu(double beam_angle);
 
-/// Mean vertical distance to the bottom [m] over beams with a detection; NaN if none.
-double altitude(const Ensemble& e, double beam_angle);
+/// Mean vertical distance to the bottom [m] over beams with a detection; NaN if none. The
+/// bottom-track "BT Range/Beam" fields already hold the vertical range as determined by each beam
+/// (RDI Workhorse Commands and Output Data Format, bottom-track data format), so no beam-angle
+/// correction is applied.
+double altitude(const Ensemble& e);
+
+/// Slant range along a beam [m] from its vertical bottom-track range and the beam angle [rad].
+double slantRange(double vertical_range, double beam_angle);
 
 /// Streaming PD0 parser: resynchronises on 0x7F7F after junk; a failed checksum drops a
 /// single byte so an ensemble starting inside the bad span is still found.
