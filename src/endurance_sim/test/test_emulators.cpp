@@ -272,7 +272,7 @@ TEST(Usbl, MultipathNearTheGlacierFaceOffsetsTheFix) {
       model.fix(t, *lake(), faults, &fix, &rel);
       sum += Eigen::Vector2d(fix.x - rel.x(), fix.y - rel.y());
     }
-    return sum / 400.0;
+    return Eigen::Vector2d(sum / 400.0);  // evaluate before `sum` goes out of scope
   };
   EXPECT_LT(meanError(far).norm(), 1.5);
   // Facing west, the wall is ahead: the fix is pulled forward (+Y) by ~multipath_offset.
