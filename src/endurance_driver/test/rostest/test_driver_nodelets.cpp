@@ -445,7 +445,9 @@ TEST(DriverNodelets, DvlReplaysARealRecordingFromAFile) {
   EXPECT_EQ(first.coordinate_mode, endurance_msgs::Dvl::COORDINATE_SHIP);
   EXPECT_NEAR(first.velocity.x, 0.137, 1e-9);
   EXPECT_NEAR(first.velocity.y, -0.058, 1e-9);
-  EXPECT_NEAR(first.range[0], 14.23, 1e-9);
+  // PD0 bottom-track ranges are vertical; Dvl.range is along the beam (30 deg), altitude their mean.
+  EXPECT_NEAR(first.range[0], 14.23 / std::cos(M_PI / 6.0), 1e-9);
+  EXPECT_NEAR(first.altitude, (14.23 + 14.26 + 13.69 + 14.81) / 4.0, 1e-9);
   EXPECT_EQ(first.num_good_beams, 4);
   EXPECT_NEAR(first.instrument_time.toSec(), 3627998275.94 - 2208988800.0, 0.006);
   EXPECT_EQ(first.header.frame_id, "dvl_link");
