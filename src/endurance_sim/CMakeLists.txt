@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   roscpp
   rosgraph_msgs
+  sensor_msgs
   std_msgs
   tf2_ros
   visualization_msgs
@@ -29,8 +30,8 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs std_msgs tf2_ros
-                 visualization_msgs
+  CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+                 tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -118,6 +119,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME}_emulators PRIVATE
     LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_link_libraries(test_${PROJECT_NAME}_emulators ${PROJECT_NAME}_emulators)
+
+  # Sonde-side emulators: winch drive on the sim clock, hanging sonde, altimeter.
+  catkin_add_gtest(test_${PROJECT_NAME}_sonde_emulators
+    test/test_main.cpp
+    test/test_sonde_emulators.cpp
+  )
+  target_compile_definitions(test_${PROJECT_NAME}_sonde_emulators PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_${PROJECT_NAME}_sonde_emulators ${PROJECT_NAME}_emulators)
 
   add_rostest(test/lake_sim.test)
   add_rostest(test/lake_sim_bad_world.test)
