@@ -29,3 +29,11 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${PROJECT_NAME}_camera ${PROJECT_NAME}_camera)
   endif()
 endif()
+
+# The live simulated camera on sim time (ROS wrapper over the renderer).
+add_executable(upward_camera src/ros/upward_camera_node.cpp)
+target_include_directories(upward_camera PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(upward_camera ${PROJECT_NAME}_camera ${PROJECT_NAME}_core
+  ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+add_dependencies(upward_camera ${catkin_EXPORTED_TARGETS})
+install(TARGETS upward_camera RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
