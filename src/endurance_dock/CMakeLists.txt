@@ -19,6 +19,8 @@ find_package(catkin REQUIRED COMPONENTS
   rosbag
   roscpp
   sensor_msgs
+  tf2_ros
+  visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
@@ -29,7 +31,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
   CATKIN_DEPENDS actionlib cv_bridge diagnostic_updater dynamic_reconfigure endurance_msgs
-                 image_transport nav_msgs nodelet pluginlib rosbag roscpp sensor_msgs
+                 image_transport nav_msgs nodelet pluginlib rosbag roscpp sensor_msgs tf2_ros
+                 visualization_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -111,6 +114,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_dock_nodes SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_dock_nodes ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
   add_dependencies(test_dock_nodes ${catkin_EXPORTED_TARGETS})
+  # Ascents through the full vehicle dynamics (lake_sim + controller + simulated camera).
+  add_rostest(test/dock_ascent_dynamics.test)
   # evaluate_tracker on a bag written by the test (rosbag writes without a master).
   catkin_add_gtest(${PROJECT_NAME}_test_evaluate_tracker
     test/test_main.cpp

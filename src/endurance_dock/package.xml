@@ -26,10 +26,19 @@
   <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
 
+  <test_depend>actionlib_msgs</test_depend>
+  <test_depend>endurance_mission</test_depend>
+  <test_depend>endurance_sim</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

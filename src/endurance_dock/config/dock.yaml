@@ -1,12 +1,19 @@
 # endurance_dock dock_server parameters (private). Defaults are in the code; SI units.
-hole_x: 0.0               # [m] map x of the melt hole axis
-hole_y: 0.0               # [m] map y
+# The hole is map -> melt_hole from tf (config/frames.yaml, published by frame_publisher), looked
+# up at every goal; hole_x, hole_y are used only when that transform is missing (logged).
+map_frame: map
+hole_frame: melt_hole
+hole_tf_timeout: 1.0      # [s, [0, 10]] wait for the transform at each goal
+hole_x: 0.0               # [m] fallback map x of the melt hole axis
+hole_y: 0.0               # [m] fallback map y
 control_rate: 10.0        # [Hz, 1..100]
+hold_after: 3.0           # [s, [0, 60]] after a preempt or abort, hover kept commanded this long
 light_timeout: 1.0        # [s, (0, 10]] an older light_target counts as none
 odom_timeout: 1.0         # [s, (0, 10]] an older nav/odom aborts the goal (hovering)
 ice_depth: 3.5            # [m, (0, 50]] depth of the ice underside around the hole
 light_depth: -0.5         # [m, [-10, surface_depth)] target light, above the hole
-surface_depth: 0.3        # [m, [0, ice_depth)] ASCEND is done at or above it
+surface_depth: 0.9        # [m, [0, ice_depth)] ASCEND is done at or above it (base_link; the
+                          # 1.6 m hull floats with its top at the water line at 0.8 m)
 descend_depth: 8.0        # [m, (ice_depth, 1000]] DESCEND default stop depth
 search_speed: 0.3         # [m/s, (0, 3]] along the spiral
 waypoint_tolerance: 0.4   # [m, (0, 10]]

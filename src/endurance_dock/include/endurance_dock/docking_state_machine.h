@@ -22,7 +22,9 @@ struct DockParams {
   double ice_depth = 3.5;  // [m] depth of the ice underside around the hole
   /// [m] depth of the target light; it hangs above the hole looking down the shaft, so < 0.
   double light_depth = -0.5;
-  double surface_depth = 0.3;       // [m] ASCEND is done at or above this depth
+  /// [m] ASCEND is done at or above this base_link depth: the 1.6 m hull floats with its top at
+  /// the water line at 0.8 m, so 0.9 m is the hull top 0.1 m below it, inside the hole.
+  double surface_depth = 0.9;
   double descend_depth = 8.0;       // [m] DESCEND default stop depth
   double search_speed = 0.3;        // [m/s] along the spiral
   double waypoint_tolerance = 0.4;  // [m] a waypoint is reached within this distance

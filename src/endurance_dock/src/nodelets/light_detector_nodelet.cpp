@@ -1,6 +1,7 @@
 // Light detector nodelet: upward camera image (+ camera_info) in through image_transport,
 // endurance_msgs/LightTarget out, and a debug image (candidates red, target blue) published only
-// while someone subscribes. A thin wrapper over CandidateExtractor and LightTracker.
+// while someone subscribes, and camera_frustum (visualization_msgs/Marker in the image frame,
+// latched, at most 1 Hz). A thin wrapper over CandidateExtractor and LightTracker.
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -14,6 +15,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
+#include <visualization_msgs/Marker.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -114,6 +116,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     it_ = std::make_unique<image_transport::ImageTransport>(nh);
     target_pub_ = nh.advertise<endurance_msgs::LightTarget>("light_target", 10);
     debug_pub_ = it_->advertise("light_debug", 1);
+    frustum_pub_ = nh.advertise<visualization_msgs::Marker>("camera_frustum", 1, true);
     sub_ = it_->subscribeCamera("image_raw", 2, &LightDetectorNodelet::onImage, this);
   }
 
@@ -201,6 +204,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     target_pub_.publish(msg);
     last_found_ = t.found;
 
+    publishFrustum(*image, *info);
     if (debug_pub_.getNumSubscribers() == 0) {
       return;  // drawing is the costly part: only on demand
     }
@@ -219,6 +223,52 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     debug_pub_.publish(debug.toImageMsg());
   }
 
+  // The camera's field of view for rviz: the four corner rays out to kFrustumRange along the
+  // optical axis, in the image's frame (camera_up_optical_frame).
+  void publishFrustum(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info) {
+    if ((!last_frustum_.isZero() && (image.header.stamp - last_frustum_).toSec() < 1.0 &&
+         image.header.stamp >= last_frustum_)) {
+      return;
+    }
+    if (!(info.K[0] > 0.0) || !(info.K[4] > 0.0) || info.width == 0 || info.height == 0) {
+      return;
+    }
+    last_frustum_ = image.header.stamp;
+    visualization_msgs::Marker m;
+    m.header = image.header;
+    m.ns = "camera_frustum";
+    m.type = visualization_msgs::Marker::LINE_LIST;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 0.03;  // [m] line width
+    m.color.r = 0.2f;
+    m.color.g = 1.0f;
+    m.color.b = 1.0f;
+    m.color.a = 0.9f;
+    const double z = kFrustumRange;
+    const double us[] = {0.0, static_cast<double>(info.width)};
+    const double vs[] = {0.0, static_cast<double>(info.height)};
+    geometry_msgs::Point origin, corner[4];
+    int n = 0;
+    for (double v : vs) {
+      for (double u : us) {
+        corner[n].x = (u - info.K[2]) / info.K[0] * z;
+        corner[n].y = (v - info.K[5]) / info.K[4] * z;
+        corner[n].z = z;
+        ++n;
+      }
+    }
+    const int ring[] = {0, 1, 3, 2};
+    for (int i = 0; i < 4; ++i) {
+      m.points.push_back(origin);
+      m.points.push_back(corner[ring[i]]);
+      m.points.push_back(corner[ring[i]]);
+      m.points.push_back(corner[ring[(i + 1) % 4]]);
+    }
+    frustum_pub_.publish(m);
+  }
+
+  static constexpr double kFrustumRange = 2.0;  // [m] drawn length of the field of view
+
   std::unique_ptr<CandidateExtractor> extractor_;
   std::unique_ptr<LightTracker> tracker_;
   std::mutex mutex_;
@@ -236,6 +286,8 @@ class LightDetectorNodelet : public nodelet::Nodelet {
   image_transport::CameraSubscriber sub_;
   image_transport::Publisher debug_pub_;
   ros::Publisher target_pub_;
+  ros::Publisher frustum_pub_;
+  ros::Time last_frustum_;
   std::vector<Candidate> candidates_;
   sensor_msgs::CameraInfo last_info_;
   bool have_info_ = false;
