@@ -69,8 +69,14 @@ target_include_directories(dock_server SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(dock_server ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(dock_server ${catkin_EXPORTED_TARGETS})
 
+# send_dock_goal: one Dock goal from the command line.
+add_executable(send_dock_goal src/tools/send_dock_goal.cpp)
+target_include_directories(send_dock_goal SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(send_dock_goal ${catkin_LIBRARIES})
+add_dependencies(send_dock_goal ${catkin_EXPORTED_TARGETS})
+
 install(TARGETS dock_server ${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core
-  ${PROJECT_NAME}_nodelets evaluate_tracker
+  ${PROJECT_NAME}_nodelets evaluate_tracker send_dock_goal
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

@@ -87,8 +87,14 @@ class RvizScreenshot(unittest.TestCase):
         report = []
         for c in checks:
             fx0, fy0, fx1, fy1 = c['region']
-            sub = img[int(y0 + fy0 * (y1 - y0)):int(y0 + fy1 * (y1 - y0)),
-                      int(x0 + fx0 * (x1 - x0)):int(x0 + fx1 * (x1 - x0))].astype(int)
+            # region in fractions of the 3D view (default) or, with `frame: window`, of the whole
+            # window (panels such as an Image display lie outside the 3D view)
+            if c.get('frame', 'view') == 'window':
+                bx0, by0, bx1, by1 = 0, 0, img.shape[1], img.shape[0]
+            else:
+                bx0, by0, bx1, by1 = x0, y0, x1, y1
+            sub = img[int(by0 + fy0 * (by1 - by0)):int(by0 + fy1 * (by1 - by0)),
+                      int(bx0 + fx0 * (bx1 - bx0)):int(bx0 + fx1 * (bx1 - bx0))].astype(int)
             lo, hi = np.array(c['min']), np.array(c['max'])
             mask = np.all((sub >= lo) & (sub <= hi), axis=2)
             n = int(mask.sum())
