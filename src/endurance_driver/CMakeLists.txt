@@ -33,6 +33,7 @@ include_directories(include ${Boost_INCLUDE_DIRS})
 # ROS-free core: protocol parsers/encoders and byte transports. No ROS header in here.
 add_library(${PROJECT_NAME}_core
   src/camera_source.cpp
+  src/clock_mapper.cpp
   src/protocol/ascii_util.cpp
   src/protocol/copley.cpp
   src/protocol/json_decoder.cpp
@@ -109,6 +110,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_protocols PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   target_link_libraries(test_protocols ${PROJECT_NAME}_core yaml-cpp)
+
+  catkin_add_gtest(test_clock_mapper test/test_main.cpp test/test_clock_mapper.cpp)
+  target_link_libraries(test_clock_mapper ${PROJECT_NAME}_core)
 
   catkin_add_gtest(test_transport test/test_main.cpp test/test_transport.cpp)
   target_link_libraries(test_transport ${PROJECT_NAME}_core util pthread)

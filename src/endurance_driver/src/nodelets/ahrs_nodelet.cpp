@@ -37,8 +37,9 @@ class AhrsNodelet : public DriverNodelet {
         continue;
       }
       sensor_msgs::Imu msg;
-      // The MIP internal timestamp is relative to power-up: not a time of validity.
-      msg.header.stamp = validityStamp(false, 0.0, arrival);
+      // The MIP internal timestamp counts from power-up; with ~use_instrument_time it is mapped
+      // onto the host clock (a tick-counter wrap restarts the mapping).
+      msg.header.stamp = validityStamp(s.has_internal_time, s.internal_time, arrival);
       msg.header.frame_id = frame_id_;
       const protocol::mip::Rep145 r = protocol::mip::toRep145(s);
       if (s.has_quaternion) {

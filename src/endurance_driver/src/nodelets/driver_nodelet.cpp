@@ -1,5 +1,7 @@
 #include "endurance_driver/nodelets/driver_nodelet.h"
 
+#include <cmath>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -50,6 +52,9 @@ void DriverNodelet::onInit() {
     pnh.param<std::string>("frame_id", frame_id_, defaultFrameId());
     latency_ = checkedParam(pnh, "latency", 0.0, 0.0, 10.0);
     pnh.param("use_instrument_time", use_instrument_time_, false);
+    clock_ =
+        std::make_unique<ClockMapper>(checkedParam(pnh, "clock_window", 10.0, 0.1, 3600.0),
+                                      checkedParam(pnh, "clock_reset_threshold", 1.0, 1e-3, 1e6));
     const double rate = checkedParam(pnh, "expected_rate", defaultExpectedRate(), 1e-3, 1e4);
     max_age_ = checkedParam(pnh, "max_age", 3.0 / rate, 1e-3, 3600.0);
     read_timeout_ = checkedParam(pnh, "read_timeout", 0.02, 1e-3, 1.0);
@@ -102,9 +107,11 @@ void DriverNodelet::frameDecoded(const ros::Time& arrival) {
 }
 
 ros::Time DriverNodelet::validityStamp(bool has_instrument_time, double instrument_time,
-                                       const ros::Time& arrival) const {
-  if (use_instrument_time_ && has_instrument_time && instrument_time > 0.0) {
-    return ros::Time(instrument_time);
+                                       const ros::Time& arrival) {
+  if (use_instrument_time_ && has_instrument_time && std::isfinite(instrument_time) && clock_) {
+    // The instrument's sample time on the host clock (offset from the least-delayed arrivals).
+    const double t = clock_->map(instrument_time, arrival.toSec() - latency_);
+    if (t > 0.0) return ros::Time(t);
   }
   const double t = arrival.toSec() - latency_;
   return t > 0.0 ? ros::Time(t) : arrival;
@@ -193,6 +200,10 @@ void DriverNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   stat.add("protocol", protocol());
   stat.add("last good frame age [s]", age);
   stat.add("frames parsed", p.frames_ok);
+  if (use_instrument_time_ && clock_ && clock_->valid()) {
+    stat.add("instrument clock offset [s]", clock_->offset());
+    stat.add("instrument clock jumps", clock_->resets());
+  }
   stat.add("checksum failures", p.checksum_failures);
   stat.add("resyncs", p.resyncs);
   stat.add("bytes discarded", p.bytes_discarded);

@@ -9,7 +9,10 @@
 //   device_name     (string, nodelet name)  used in RawData.device and diagnostics
 //   frame_id        (string, per device)    header.frame_id of the parsed output
 //   latency         (double, 0 [s], >= 0)   stamp = arrival time - latency (no instrument time)
-//   use_instrument_time (bool, false)       stamp with the instrument's time when it has one
+//   use_instrument_time (bool, false)       stamp with the instrument's own sample time, mapped
+//                                           onto the host clock (ClockMapper), when it has one
+//   clock_window    (double, 10 [s], 0.1..3600)  window of the instrument clock offset estimate
+//   clock_reset_threshold (double, 1 [s])   offset change taken as an instrument clock jump
 //   expected_rate   (double, per device [Hz], > 0)  for the frequency diagnostic
 //   max_age         (double, 3/expected_rate [s])   last good frame older -> ERROR
 //   read_timeout    (double, 0.02 [s])      worker poll period
@@ -32,6 +35,7 @@
 
 #include <endurance_msgs/RawData.h>
 
+#include "endurance_driver/clock_mapper.h"
 #include "endurance_driver/protocol/parser_stats.h"
 #include "endurance_driver/transport/transport.h"
 
@@ -69,14 +73,16 @@ class DriverNodelet : public nodelet::Nodelet {
   void send(const std::string& bytes);
   /// A good frame was decoded (for rate and age diagnostics).
   void frameDecoded(const ros::Time& arrival);
-  /// Time of validity: the instrument time when enabled and available, else arrival - latency.
+  /// Time of validity: the instrument time mapped onto the host clock when enabled and
+  /// available, else arrival - latency. Called from the parsing thread only.
   ros::Time validityStamp(bool has_instrument_time, double instrument_time,
-                          const ros::Time& arrival) const;
+                          const ros::Time& arrival);
 
   std::string device_name_;
   std::string frame_id_;
   double latency_ = 0.0;  // [s]
   bool use_instrument_time_ = false;
+  std::unique_ptr<ClockMapper> clock_;
 
  private:
   void onInit() final;

@@ -1,0 +1,47 @@
+// Maps an instrument's own clock onto host time (one-way clock synchronisation).
+//
+// An instrument stamps each sample with its clock (the MIP's ticks since power-up, the PD0 ensemble
+// real-time clock, ...); the host sees the sample later, after an unknown, variable transport and
+// scheduling delay. The offset host - instrument is estimated as the minimum of
+// (arrival - latency - instrument) over a sliding window: the smallest delay is the one closest to
+// the true offset, and the window lets slow drift between the two crystals through. The mapped
+// stamp, instrument + offset, keeps the instrument's regular sample spacing (no arrival jitter),
+// which matters to anything that integrates over the stamps (the navigation filter integrates the
+// accelerometers).
+//
+// A jump of the instrument clock (power cycle, tick-counter wrap, RTC set) shows as a change of
+// the apparent offset by more than `reset_threshold`; the estimate then restarts from that sample.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <utility>
+
+namespace endurance_driver {
+
+class ClockMapper {
+ public:
+  /// window [s] of host time over which the minimum delay is taken (> 0);
+  /// reset_threshold [s] offset change taken as a clock jump (> 0).
+  explicit ClockMapper(double window = 10.0, double reset_threshold = 1.0);
+
+  /// Returns the host time of validity of a sample stamped `instrument` by the instrument that
+  /// arrived at host time `arrival` (both [s]).
+  double map(double instrument, double arrival);
+
+  double offset() const { return offset_; }       // [s] current host - instrument estimate
+  std::size_t resets() const { return resets_; }  // clock jumps seen (the first sample excluded)
+  bool valid() const { return !window_.empty(); }
+
+ private:
+  double window_length_;
+  double reset_threshold_;
+  // (arrival, apparent offset) with offsets increasing from front to back: the front is the
+  // window's minimum (monotonic queue).
+  std::deque<std::pair<double, double>> window_;
+  double offset_ = 0.0;
+  std::size_t resets_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace endurance_driver

@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "endurance_driver/clock_mapper.h"
+
+namespace endurance_driver {
+namespace {
+
+TEST(ClockMapper, RecoversTheOffsetFromJitteredArrivals) {
+  // 100 Hz instrument whose clock is 1234.5 s behind the host; delays 2..40 ms, exponential.
+  ClockMapper mapper(10.0, 1.0);
+  std::mt19937 rng(7);
+  std::exponential_distribution<double> extra(1.0 / 0.008);
+  const double offset = 1234.5;
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const double instrument = 0.01 * i;
+    const double delay = 0.002 + std::min(extra(rng), 0.038);
+    const double stamp = mapper.map(instrument, instrument + offset + delay);
+    if (i >= 200) {
+      worst = std::max(worst, std::abs(stamp - (instrument + offset)));
+    }
+  }
+  // After 2 s the estimate holds the smallest delay seen: the minimum (2 ms) plus a little.
+  EXPECT_LT(worst, 0.0025);
+  EXPECT_NEAR(mapper.offset(), offset + 0.002, 5e-4);
+  EXPECT_EQ(mapper.resets(), 0u);
+}
+
+TEST(ClockMapper, MappedStampsKeepTheInstrumentSpacing) {
+  ClockMapper mapper(5.0, 1.0);
+  double previous = -1.0;
+  for (int i = 0; i < 500; ++i) {
+    const double instrument = 0.2 * i;
+    // Arrivals bunch up (two ensembles read in one go) but the mapped stamps do not.
+    const double arrival = instrument + 3.0 + ((i % 2) ? 0.0 : 0.15);
+    const double stamp = mapper.map(instrument, arrival);
+    if (i > 2) {
+      EXPECT_NEAR(stamp - previous, 0.2, 1e-9);
+    }
+    previous = stamp;
+  }
+}
+
+TEST(ClockMapper, FollowsSlowDriftThroughTheWindow) {
+  // Instrument crystal 50 ppm slow: the offset grows 0.5 ms per 10 s.
+  ClockMapper mapper(10.0, 1.0);
+  for (int i = 0; i < 36000; ++i) {
+    const double host = 0.1 * i;
+    const double instrument = host * (1.0 - 50e-6);
+    const double stamp = mapper.map(instrument, host + 0.001);
+    if (i > 200) {
+      EXPECT_NEAR(stamp, host, 0.002);
+    }
+  }
+}
+
+TEST(ClockMapper, RestartsOnAClockJump) {
+  ClockMapper mapper(10.0, 1.0);
+  for (int i = 0; i < 100; ++i) {
+    mapper.map(0.01 * i, 100.0 + 0.01 * i + 0.003);
+  }
+  // Power cycle: the tick counter restarts from zero at host time 105.
+  for (int i = 0; i < 100; ++i) {
+    const double stamp = mapper.map(0.01 * i, 105.0 + 0.01 * i + 0.003);
+    EXPECT_NEAR(stamp, 105.0 + 0.01 * i + 0.003, 1e-9);
+  }
+  EXPECT_EQ(mapper.resets(), 1u);
+}
+
+TEST(ClockMapper, BadInputsAreRefusedOrPassedThrough) {
+  EXPECT_THROW(ClockMapper(0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(ClockMapper(10.0, -1.0), std::invalid_argument);
+  ClockMapper mapper;
+  EXPECT_DOUBLE_EQ(mapper.map(std::nan(""), 5.0), 5.0);
+  EXPECT_FALSE(mapper.valid());
+}
+
+}  // namespace
+}  // namespace endurance_driver
