@@ -53,6 +53,7 @@ usbl:
   reflector_clearance: 30.0  # [m] distrust fixes this close to a reflector polyline (glacier face)
 aided_timeout: 60.0          # [s]
 restore_speed_sigma: 0.1     # [m/s] unknown motion while the filter was down
+restore_drag_per_mass: 0.0   # [1/m] 0..100, vehicle coasting while the filter was down (0 = constant velocity)
 checkpoint_file: ""          # e.g. /var/lib/endurance/nav.ckpt; empty disables checkpoints
 checkpoint_period: 1.0       # [s] 0.05..3600
 resume_max_age: 600.0        # [s] older checkpoints are ignored

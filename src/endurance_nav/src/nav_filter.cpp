@@ -66,6 +66,7 @@ void NavFilterConfig::validate() const {
   requireRange(dvl_lock_timeout, 0.01, 60.0, "dvl_lock_timeout");
   requireRange(aided_timeout, 0.1, 3600.0, "aided_timeout");
   requireRange(restore_speed_sigma, 0.0, 10.0, "restore_speed_sigma");
+  requireRange(restore_drag_per_mass, 0.0, 100.0, "restore_drag_per_mass");
 }
 
 NavFilter::NavFilter(const NavFilterConfig& config)
@@ -322,17 +323,30 @@ void NavFilter::restore(const Checkpoint& checkpoint, double now) {
   const double lost = std::max(0.0, now - checkpoint.stamp);
   OdomFilter::State x = checkpoint.state;
   OdomFilter::Covariance p = checkpoint.covariance;
-  // Constant-velocity propagation over the time lost: F = [I lost*I 0; 0 I 0; 0 0 I].
+  // Motion over the time lost. Coasting under quadratic drag, dv/dt = -c |v| v, gives
+  // v(t) = v0 / (1 + c |v0| t) and a displacement v0 * ln(1 + c |v0| t) / (c |v0|): an effective
+  // time `reach` (= lost at constant velocity, c = 0) and a velocity factor `decay`.
+  // F = [I reach*I 0; 0 decay*I 0; 0 0 I].
+  const double c = config_.restore_drag_per_mass;
+  const double speed = x.segment<3>(3).norm();
+  double reach = lost, decay = 1.0;
+  if (c > 0.0 && speed > 1e-6) {
+    const double u = c * speed * lost;
+    reach = std::log1p(u) / (c * speed);
+    decay = 1.0 / (1.0 + u);
+  }
   OdomFilter::Covariance f = OdomFilter::Covariance::Identity();
-  f.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * lost;
-  x.segment<3>(0) += lost * x.segment<3>(3);
+  f.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * reach;
+  f.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * decay;
+  x.segment<3>(0) += reach * x.segment<3>(3);
+  x.segment<3>(3) *= decay;
   p = f * p * f.transpose();
   const double sv = config_.restore_speed_sigma;
   for (int i = 0; i < 3; ++i) {
     p(i, i) += sv * sv * lost * lost;
     p(i + 3, i + 3) += sv * sv;
   }
-  odom_.setState(x, p, checkpoint.distance + lost * std::hypot(x(3), x(4)));
+  odom_.setState(x, p, checkpoint.distance + reach * std::hypot(x(3), x(4)) / decay);
   usbl_.restorePersisted(checkpoint.usbl);
   stamp_ = std::max(now, checkpoint.stamp);
   have_imu_ = false;

@@ -169,11 +169,15 @@ WaterColumn WaterColumn::fromTemperatureSalinity(
     const std::vector<TemperatureSalinityPoint>& profile, double gravity, double surface_pressure,
     double max_depth, bool extrapolate_salinity) {
   const double max_salinity = extrapolate_salinity ? 250.0 : 42.0;
+  // Hypersaline brines stay liquid well below -2 degC (West Lake Bonney's bottom water is near
+  // -4 degC at ~145 PSU); with extrapolation allowed, temperatures down to -10 degC are accepted.
+  const double min_temperature = extrapolate_salinity ? -10.0 : -3.0;
   checkDepths(profile, "ts_profile");
   for (std::size_t i = 0; i < profile.size(); ++i) {
-    if (!(profile[i].temperature >= -3.0 && profile[i].temperature <= 40.0)) {
+    if (!(profile[i].temperature >= min_temperature && profile[i].temperature <= 40.0)) {
       throw std::invalid_argument("water column: ts_profile[" + std::to_string(i) +
-                                  "].temperature must be in [-3, 40] degC");
+                                  "].temperature must be in [" +
+                                  std::to_string(static_cast<int>(min_temperature)) + ", 40] degC");
     }
     if (!(profile[i].salinity >= 0.0 && profile[i].salinity <= max_salinity)) {
       throw std::invalid_argument("water column: ts_profile[" + std::to_string(i) +

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -95,6 +96,35 @@ TEST(Checkpoint, CorruptFilesAreRejectedWithTheField) {
   EXPECT_FALSE(readCheckpoint(path, &r, &error));
   EXPECT_FALSE(writeCheckpoint("/nonexistent_dir_for_test/x.ckpt", sampleCheckpoint(), &error));
   EXPECT_FALSE(error.empty());
+}
+
+TEST(Checkpoint, RestoreCoastsUnderQuadraticDrag) {
+  // Checkpoint of a vehicle cruising east at 0.5 m/s; restored 7 s later.
+  Checkpoint c = sampleCheckpoint();
+  c.state.setZero();
+  c.state(2) = -5.0;
+  c.state(3) = 0.5;
+  c.covariance = OdomFilter::Covariance::Identity() * 0.01;
+  const double lost = 7.0;
+  NavFilterConfig constant;
+  NavFilter cv(constant);
+  cv.restore(c, c.stamp + lost);
+  NavFilterConfig coasting;
+  coasting.restore_drag_per_mass = 0.636;  // [1/m] 1400 / (1300 + 900)
+  NavFilter coast(coasting);
+  coast.restore(c, c.stamp + lost);
+  // Constant velocity: 3.5 m; coasting: ln(1 + 0.636 * 0.5 * 7) / 0.636 = 1.843 m, 0.155 m/s.
+  const double odom_x_cv = cv.state().position_odom.x();
+  const double odom_x_coast = coast.state().position_odom.x();
+  EXPECT_NEAR(odom_x_cv, 3.5, 1e-9);
+  EXPECT_NEAR(odom_x_coast, std::log1p(0.636 * 0.5 * lost) / 0.636, 1e-9);
+  EXPECT_NEAR(coast.state().velocity.x(), 0.5 / (1.0 + 0.636 * 0.5 * lost), 1e-9);
+  EXPECT_NEAR(coast.state().position_odom.y(), 0.0, 1e-12);
+  // The covariance still grows with the time lost.
+  EXPECT_GT(coast.state().position_covariance(0, 0), 0.01);
+  NavFilterConfig bad;
+  bad.restore_drag_per_mass = -1.0;
+  EXPECT_THROW(NavFilter{bad}, std::invalid_argument);
 }
 
 TEST(Checkpoint, RestartMidMissionResumesWithInflatedCovariance) {

@@ -85,6 +85,26 @@ TEST(WaterDensity, TemperatureSalinityCsvWithBrine) {
   std::remove(path.c_str());
 }
 
+TEST(WaterDensity, SubZeroBrineNeedsExtrapolation) {
+  // West Lake Bonney's bottom water: about -4 degC at 145 PSU, liquid because of its salt.
+  const std::vector<TemperatureSalinityPoint> ts{
+      {0.0, 0.0, 0.3}, {12.0, 1.5, 60.0}, {40.0, -4.1, 145.0}};
+  try {
+    WaterColumn::fromTemperatureSalinity({{0.0, 0.0, 0.3}, {10.0, 1.0, 20.0}, {40.0, -4.1, 40.0}},
+                                         9.81, 101325.0);
+    FAIL() << "-4.1 degC accepted without extrapolation";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ts_profile[2].temperature must be in [-3, 40]"),
+              std::string::npos)
+        << e.what();
+  }
+  const auto column = WaterColumn::fromTemperatureSalinity(ts, 9.81, 101325.0, 200.0, true);
+  EXPECT_GT(column.densityAt(40.0), 1100.0);
+  EXPECT_THROW(
+      WaterColumn::fromTemperatureSalinity({{0.0, -12.0, 145.0}}, 9.81, 101325.0, 200.0, true),
+      std::invalid_argument);
+}
+
 TEST(WaterDensity, BadProfilesNameTheField) {
   try {
     WaterColumn::fromDensityProfile({{0.0, 1000.0}, {0.0, 1001.0}}, 9.80665, 101325.0);

@@ -60,6 +60,9 @@ struct NavFilterConfig {
   double dvl_lock_timeout = 2.0;     // [s]
   double aided_timeout = 60.0;       // [s]
   double restore_speed_sigma = 0.1;  // [m/s] unknown motion while the filter was not running
+  // [1/m] quadratic drag over effective mass of the vehicle coasting with idle thrusters (the
+  // controller idles them without odometry): k / (m + m_added). 0 = constant velocity.
+  double restore_drag_per_mass = 0.0;
 
   void validate() const;  // throws std::invalid_argument naming the field
 };
@@ -101,8 +104,10 @@ class NavFilter {
   const OdomFilter& odom() const { return odom_; }
 
   Checkpoint checkpoint() const;
-  /// Resumes from `checkpoint` at time `now` [s]: constant-velocity extrapolation over the time
-  /// lost, covariance inflated by restore_speed_sigma over that time.
+  /// Resumes from `checkpoint` at time `now` [s]: the motion over the time lost extrapolated from
+  /// the checkpointed velocity (the vehicle coasting under quadratic drag when
+  /// restore_drag_per_mass > 0, else at constant velocity), covariance inflated by
+  /// restore_speed_sigma over that time.
   void restore(const Checkpoint& checkpoint, double now);
 
  private:

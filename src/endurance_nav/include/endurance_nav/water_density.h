@@ -51,8 +51,9 @@ class WaterColumn {
                                         double surface_pressure, double max_depth = 200.0);
 
   /// Temperature/salinity profile through EOS-80. With `extrapolate_salinity` salinities up to
-  /// 250 PSU are accepted and EOS-80 is extrapolated beyond its 42 PSU range (an approximation
-  /// for Dry Valley brines; a measured density profile is better where one exists).
+  /// 250 PSU and temperatures down to -10 degC are accepted and EOS-80 is extrapolated beyond its
+  /// 42 PSU / -2 degC range (an approximation for Dry Valley brines; a measured density profile is
+  /// better where one exists).
   static WaterColumn fromTemperatureSalinity(const std::vector<TemperatureSalinityPoint>& profile,
                                              double gravity, double surface_pressure,
                                              double max_depth = 200.0,

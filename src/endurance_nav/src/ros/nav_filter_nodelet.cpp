@@ -65,15 +65,6 @@ class NavFilterRos {
         nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav/usbl_accepted", 20);
     rejected_pub_ =
         nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav/usbl_rejected", 20);
-    imu_sub_ = nh_.subscribe("imu/data", 200, &NavFilterRos::imuCallback, this);
-    dvl_sub_ = nh_.subscribe("dvl/data", 50, &NavFilterRos::dvlCallback, this);
-    fwd_sub_ = nh_.subscribe<sensor_msgs::FluidPressure>(
-        "depth/fwd/pressure", 50,
-        [this](const sensor_msgs::FluidPressureConstPtr& m) { pressure(*m, 0); });
-    aft_sub_ = nh_.subscribe<sensor_msgs::FluidPressure>(
-        "depth/aft/pressure", 50,
-        [this](const sensor_msgs::FluidPressureConstPtr& m) { pressure(*m, 1); });
-    usbl_sub_ = nh_.subscribe("usbl/fix", 20, &NavFilterRos::usblCallback, this);
 
     updater_.setHardwareID("endurance_nav");
     updater_.add(name_ + " filter", this, &NavFilterRos::diagnose);
@@ -89,12 +80,25 @@ class NavFilterRos {
     } else {
       start();
     }
-    status_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / status_rate_),
-                                        &NavFilterRos::statusTimer, this);
+    // Status and checkpoints run on the node's clock (sim time in simulation and bag replay), so
+    // their periods mean the same at any real-time factor.
+    status_timer_ =
+        nh_.createTimer(ros::Duration(1.0 / status_rate_), &NavFilterRos::statusTimer, this);
     if (!checkpoint_file_.empty()) {
-      checkpoint_timer_ = nh_.createWallTimer(ros::WallDuration(checkpoint_period_),
-                                              &NavFilterRos::checkpointTimer, this);
+      checkpoint_timer_ =
+          nh_.createTimer(ros::Duration(checkpoint_period_), &NavFilterRos::checkpointTimer, this);
     }
+    // Subscribe last: a nodelet's callbacks run on the manager's worker threads as soon as a
+    // subscription exists, so everything they touch must be built first.
+    imu_sub_ = nh_.subscribe("imu/data", 200, &NavFilterRos::imuCallback, this);
+    dvl_sub_ = nh_.subscribe("dvl/data", 50, &NavFilterRos::dvlCallback, this);
+    fwd_sub_ = nh_.subscribe<sensor_msgs::FluidPressure>(
+        "depth/fwd/pressure", 50,
+        [this](const sensor_msgs::FluidPressureConstPtr& m) { pressure(*m, 0); });
+    aft_sub_ = nh_.subscribe<sensor_msgs::FluidPressure>(
+        "depth/aft/pressure", 50,
+        [this](const sensor_msgs::FluidPressureConstPtr& m) { pressure(*m, 1); });
+    usbl_sub_ = nh_.subscribe("usbl/fix", 20, &NavFilterRos::usblCallback, this);
   }
 
   ~NavFilterRos() {
@@ -164,8 +168,11 @@ class NavFilterRos {
     if (!state.position.allFinite()) return;
     odom_pub_.publish(toOdometry(state, frames_, orientation_sigma_ * orientation_sigma_,
                                  rate_sigma_ * rate_sigma_));
-    if (publish_tf_) {
+    // Two AHRS samples can carry the same stamp (arrival time on a coarse /clock in a fast
+    // simulation); tf keeps one transform per stamp, so only newer states are broadcast.
+    if (publish_tf_ && msg->header.stamp > last_tf_stamp_) {
       tf_broadcaster_.sendTransform({mapToOdom(state, frames_), odomToBase(state, frames_)});
+      last_tf_stamp_ = msg->header.stamp;
     }
   }
 
@@ -203,7 +210,7 @@ class NavFilterRos {
     }
   }
 
-  void statusTimer(const ros::WallTimerEvent&) {
+  void statusTimer(const ros::TimerEvent&) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const bool started = filter_ && filter_->initialized();
@@ -214,7 +221,7 @@ class NavFilterRos {
     updater_.update();
   }
 
-  void checkpointTimer(const ros::WallTimerEvent&) { writeCheckpointNow(); }
+  void checkpointTimer(const ros::TimerEvent&) { writeCheckpointNow(); }
 
   void writeCheckpointNow() {
     if (checkpoint_file_.empty()) return;
@@ -283,6 +290,7 @@ class NavFilterRos {
   bool use_tf_mounting_ = true;
   double tf_wait_ = 5.0;
   std::string checkpoint_file_;
+  ros::Time last_tf_stamp_;
   double checkpoint_period_ = 1.0;
   double resume_max_age_ = 600.0;
   double orientation_sigma_ = 0.01;
@@ -297,7 +305,8 @@ class NavFilterRos {
   ros::WallTime start_wall_;
   ros::Publisher odom_pub_, status_pub_, accepted_pub_, rejected_pub_;
   ros::Subscriber imu_sub_, dvl_sub_, fwd_sub_, aft_sub_, usbl_sub_;
-  ros::WallTimer start_timer_, status_timer_, checkpoint_timer_;
+  ros::WallTimer start_timer_;
+  ros::Timer status_timer_, checkpoint_timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;

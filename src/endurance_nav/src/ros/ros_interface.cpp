@@ -250,6 +250,8 @@ NavFilterConfig loadConfig(const ros::NodeHandle& pnh, Mounting* mounting, RosFr
       param(pnh, "initial_horizontal_sigma", c.initial_horizontal_sigma, 0.0, 1e4);
   c.aided_timeout = param(pnh, "aided_timeout", c.aided_timeout, 0.1, 3600.0);
   c.restore_speed_sigma = param(pnh, "restore_speed_sigma", c.restore_speed_sigma, 0.0, 10.0);
+  c.restore_drag_per_mass =
+      param(pnh, "restore_drag_per_mass", c.restore_drag_per_mass, 0.0, 100.0);
   applyMounting(*mounting, &c);
   c.validate();
   return c;
