@@ -63,9 +63,9 @@ class DeviceEmulatorsRos {
                                ros::TransportHints().tcpNoDelay());
     fault_srv_ = nh_.advertiseService("sim/set_fault", &DeviceEmulatorsRos::onSetFault, this);
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.ahrs.rate),
-                                      [this](const ros::TimerEvent&) { sendAhrs(); }));
+                                      [this](const ros::TimerEvent& e) { sendAhrs(e); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.dvl.rate),
-                                      [this](const ros::TimerEvent&) { sendDvl(); }));
+                                      [this](const ros::TimerEvent& e) { sendDvl(e); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.depth.rate),
                                       [this](const ros::TimerEvent&) { sendDepth(); }));
     timers_.push_back(
@@ -176,14 +176,39 @@ class DeviceEmulatorsRos {
     return t;
   }
 
-  void sendAhrs() {
+  // A timer that fell behind the sim clock fires its missed periods back to back: the sample
+  // instant is the period it stands for (current_expected), so the instrument clocks tick evenly.
+  void sendAhrs(const ros::TimerEvent& e) {
     if (have_truth_ && !disconnected()) {
-      ahrs_server_->send(ahrs_->encode(now()));
+      ahrs_server_->send(ahrs_->encode(ahrsTruth(e.current_expected.toSec())));
     }
   }
-  void sendDvl() {
+  // The accelerometers report the mean specific force over their sample interval (as the
+  // instrument's delta-velocity does): the change of the world-frame velocity since the previous
+  // sample, so the integral of what they report equals the true change of velocity whatever the
+  // sim's real-time factor and however the ground-truth messages fall between the samples.
+  Truth ahrsTruth(double time) {
+    Truth t = truth_;
+    t.time = time;
+    const Eigen::Vector3d v_world = truth_.state.orientation * truth_.state.linear_velocity;
+    if (ahrs_have_previous_ && t.time > ahrs_previous_time_) {
+      const Eigen::Vector3d a_world =
+          (v_world - ahrs_previous_velocity_) / (t.time - ahrs_previous_time_);
+      t.specific_force = truth_.state.orientation.inverse() *
+                         (a_world + Eigen::Vector3d(0.0, 0.0, world_->gravity()));
+    }
+    if (!ahrs_have_previous_ || t.time > ahrs_previous_time_) {
+      ahrs_previous_time_ = t.time;
+      ahrs_previous_velocity_ = v_world;
+      ahrs_have_previous_ = true;
+    }
+    return t;
+  }
+  void sendDvl(const ros::TimerEvent& e) {
     if (have_truth_ && !disconnected()) {
-      dvl_server_->send(dvl_->encode(now(), *world_, faults_));
+      Truth t = truth_;
+      t.time = e.current_expected.toSec();
+      dvl_server_->send(dvl_->encode(t, *world_, faults_));
     }
   }
   void sendDepth() {
@@ -244,6 +269,9 @@ class DeviceEmulatorsRos {
   ros::Time reconnect_time_;
   Truth truth_;
   bool have_truth_ = false;
+  bool ahrs_have_previous_ = false;
+  double ahrs_previous_time_ = 0.0;                                   // [s] sim time
+  Eigen::Vector3d ahrs_previous_velocity_ = Eigen::Vector3d::Zero();  // [m/s] map
   std::unique_ptr<AhrsModel> ahrs_;
   std::unique_ptr<DvlModel> dvl_;
   std::unique_ptr<UsblModel> usbl_;
