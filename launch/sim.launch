@@ -1,11 +1,22 @@
 <launch>
-  <!-- The default simulated mission: the West-Lake-Bonney-like lake, the vehicle's dynamics, its
-       description and controller. `make run` starts this; `make run RVIZ=1` adds rviz. -->
+  <!-- The default simulated mission: the West-Lake-Bonney-like lake and the vehicle's dynamics; the
+       simulated instruments speak their real protocols to the vehicle's own drivers, whose
+       measurements feed the navigation filter, whose odometry closes the controller's loop.
+       `make run` starts this; `make run RVIZ=1` adds rviz.
+       drivers:=false runs the controller on the simulator's ground truth instead (no instruments). -->
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="drivers" default="true" doc="emulators + drivers + navigation filter in the loop"/>
   <arg name="world_file" default="$(dirname)/../config/lake/west_lake_bonney.yaml"/>
   <arg name="sim_file" default="$(dirname)/../config/sim.yaml"/>
+  <arg name="sensors_file" default="$(dirname)/../config/sim_sensors.yaml"/>
   <arg name="manager" default="endurance_manager"/>
+  <!-- The filter starts where config/sim.yaml puts the vehicle (on the vehicle: where it is lowered
+       through the melt hole). -->
+  <arg name="initial_position" default="[5.0, 0.0, -5.0]"/>
+  <!-- One checkpoint file per launch: a restarted filter resumes within this run, a new run starts
+       at the deployment point. -->
+  <arg name="checkpoint_file" default="/tmp/$(anon endurance_nav_sim).ckpt"/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="endurance_sim" type="lake_sim" name="lake_sim" required="true" output="screen">
@@ -13,16 +24,36 @@
     <param name="vehicle_file" value="$(dirname)/../config/vehicle.yaml"/>
     <rosparam command="load" file="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
-    <!-- No navigation filter yet in this launch: the simulator provides map->base_link. -->
-    <param name="publish_tf" value="true"/>
+    <!-- With the filter in the loop it owns map->odom->base_link; without, the simulator does. -->
+    <param name="publish_tf" value="$(eval not drivers)"/>
   </node>
 
   <include file="$(dirname)/description.launch"/>
-
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+
+  <group if="$(arg drivers)">
+    <!-- The simulated instruments on 127.0.0.1 (ports in sim_sensors.yaml = config/sim_ports.yaml). -->
+    <node pkg="endurance_sim" type="device_emulators" name="device_emulators" required="true"
+          output="screen">
+      <param name="world_file" value="$(arg world_file)"/>
+      <param name="vehicle_file" value="$(dirname)/../config/vehicle.yaml"/>
+      <param name="sensors_file" value="$(arg sensors_file)"/>
+    </node>
+    <include file="$(dirname)/drivers.launch">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="ports" value="$(dirname)/../config/sim_ports.yaml"/>
+      <arg name="camera" value="false"/>
+    </include>
+    <include file="$(dirname)/navigation.launch">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="initial_position" value="$(arg initial_position)"/>
+      <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
+    </include>
+  </group>
+
   <include file="$(dirname)/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
-    <arg name="odom" value="sim/ground_truth"/>
+    <arg name="odom" value="$(eval 'nav/odom' if drivers else 'sim/ground_truth')"/>
   </include>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">

@@ -1,0 +1,79 @@
+# Device settings of the endurance_driver nodelets that do not depend on where the device is plugged
+# in: frames, expected rates, noise figures, column orders. Loaded by launch/drivers.launch into each
+# nodelet's private namespace (the top-level keys are the nodelet names); the ports (`uri`) come
+# from config/vehicle_ports.yaml on the vehicle or config/sim_ports.yaml against the emulators.
+# Every parameter and its default: src/endurance_driver/config/drivers_example.yaml.
+
+ahrs:                        # LORD MicroStrain 3DM-GX5-25, MIP -> imu/data
+  frame_id: imu_link
+  use_instrument_time: true  # stamps from the MIP internal tick clock mapped onto the host clock:
+                             # regular 10 ms spacing, which the filter's integration needs
+  expected_rate: 100.0       # [Hz]
+  orientation_stddev: 0.01   # [rad] datasheet dynamic accuracy, 0.5 deg
+  gyro_stddev: 0.002         # [rad/s]
+  accel_stddev: 0.02         # [m/s^2]
+
+dvl:                         # Teledyne RDI Workhorse Navigator 600 kHz, PD0 -> dvl/data, dvl/twist
+  frame_id: dvl_link
+  use_instrument_time: true  # the ensemble's real-time clock, mapped onto the host clock
+  expected_rate: 5.0         # [Hz]
+  velocity_stddev: 0.01      # [m/s] per axis
+  beam_angle: 30.0           # [deg] used only when the ensemble does not carry it
+
+depth_fwd:                   # Paroscientific Digiquartz, P4 continuous -> depth/fwd/{pressure,depth}
+  topic_ns: depth/fwd
+  frame_id: depth_fwd_link
+  unit: psi                  # the sensor's UN setting
+  address: 1
+  start_continuous: true
+  atmospheric_pressure: 101325.0  # [Pa] at the melt-hole water line
+  water_density: 1000.0      # [kg/m^3] fresh lens; the navigation filter applies the real profile
+  pressure_stddev: 60.0      # [Pa] ~6 mm of water
+  expected_rate: 10.0        # [Hz]
+
+depth_aft:
+  topic_ns: depth/aft
+  frame_id: depth_aft_link
+  unit: psi
+  address: 2
+  start_continuous: true
+  atmospheric_pressure: 101325.0
+  water_density: 1000.0
+  pressure_stddev: 60.0
+  expected_rate: 10.0
+
+usbl:                        # $PSIMSSB -> usbl/fix
+  frame_id: usbl_link
+  expected_rate: 0.3         # [Hz] a fix every 2-5 s
+  horizontal_sigma_base: 0.9       # [m] seed paper: 0.9 m + 0.019 x range
+  horizontal_sigma_per_range: 0.019
+  vertical_sigma: 10.0       # [m] the vertical is not usable under the ice
+
+altimeter:                   # Tritech PA500 on the sonde -> sonde/altimeter
+  frame_id: sonde_link
+  min_range: 0.1             # [m]
+  max_range: 50.0            # [m]
+  field_of_view: 0.105       # [rad] 6 deg beam
+  expected_rate: 10.0
+
+sonde:                       # multi-parameter sonde CSV lines -> sonde/sample
+  frame_id: sonde_link
+  columns: unix_time,depth:m,conductivity:S/m,temperature:degC,pressure:Pa,ph,orp:V,chlorophyll,turbidity,cdom,ambient_light
+  delimiter: ","
+  expected_rate: 10.0
+
+spooler:                     # Copley Accelnet winch servo -> spooler/state, <- spooler/command
+  frame_id: spooler_link
+  counts_per_meter: 100000.0 # [counts/m] of cable at the drum
+  payout_sign: 1
+  poll_rate: 10.0            # [Hz]
+  reply_timeout: 0.5         # [s]
+  default_max_rate: 0.2      # [m/s]
+  default_max_accel: 0.1     # [m/s^2]
+  max_payout: 40.0           # [m] hard software limit below the drum's 60 m
+  stow_tolerance: 0.02       # [m]
+  node_id: -1
+
+camera_up:                   # upward camera for docking -> camera_up/image_raw, camera_info
+  frame_id: camera_up_optical_frame
+  camera_name: camera_up

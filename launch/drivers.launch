@@ -1,0 +1,38 @@
+<launch>
+  <!-- Every instrument driver of the vehicle as a nodelet in one manager. Device settings come from
+       config/drivers.yaml, the ports from `ports` (config/vehicle_ports.yaml on the vehicle,
+       config/sim_ports.yaml against the simulator's device emulators): the code that flies is the
+       code the simulation tests. Each driver also publishes raw/<name> (endurance_msgs/RawData) and
+       diagnostics. Topics: imu/data, dvl/data, dvl/twist, depth/{fwd,aft}/{pressure,depth},
+       usbl/fix, sonde/altimeter, sonde/sample, spooler/state (spooler/command in), camera_up/*. -->
+  <arg name="manager" default="endurance_manager" doc="an existing nodelet manager"/>
+  <arg name="ports" default="$(dirname)/../config/vehicle_ports.yaml"/>
+  <arg name="settings" default="$(dirname)/../config/drivers.yaml"/>
+  <arg name="navigation" default="true" doc="AHRS, DVL, both depth sensors, USBL"/>
+  <arg name="profiler" default="true" doc="sonde altimeter, sonde, spooler servo"/>
+  <arg name="camera" default="true" doc="upward docking camera"/>
+
+  <rosparam command="load" file="$(arg settings)"/>
+  <rosparam command="load" file="$(arg ports)"/>
+
+  <group if="$(arg navigation)">
+    <node pkg="nodelet" type="nodelet" name="ahrs" args="load endurance_driver/ahrs $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="dvl" args="load endurance_driver/dvl $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="depth_fwd"
+          args="load endurance_driver/depth $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="depth_aft"
+          args="load endurance_driver/depth $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="usbl" args="load endurance_driver/usbl $(arg manager)"/>
+  </group>
+  <group if="$(arg profiler)">
+    <node pkg="nodelet" type="nodelet" name="altimeter"
+          args="load endurance_driver/altimeter $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="sonde" args="load endurance_driver/sonde $(arg manager)"/>
+    <node pkg="nodelet" type="nodelet" name="spooler"
+          args="load endurance_driver/spooler $(arg manager)"/>
+  </group>
+  <node if="$(arg camera)" pkg="nodelet" type="nodelet" name="camera_up"
+        args="load endurance_driver/camera $(arg manager)">
+    <param name="camera_info_url" value="file://$(dirname)/../config/camera_up.yaml"/>
+  </node>
+</launch>
