@@ -11,6 +11,7 @@ if(CATKIN_ENABLE_TESTING)
   # their own launch files with roslaunch_add_file_check.
   add_rostest(launch/launch_files.test)
   add_rostest(launch/sim_bringup.test)
+  add_rostest(launch/sim_navigation.test)
   add_rostest(launch/overview_screenshot.test)
   add_rostest(launch/melt_hole_approach_screenshot.test)
 endif()
