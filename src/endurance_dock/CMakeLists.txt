@@ -98,6 +98,21 @@ if(benchmark_FOUND)
   install(TARGETS bench_dock RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
+# Ascents through the simulator's 6-DOF dynamics, camera renderer and the vehicle controller
+# (bench only: the one place this package links other packages' ROS-free cores).
+find_package(endurance_mission QUIET)
+find_package(endurance_sim QUIET)
+if(endurance_mission_FOUND AND endurance_sim_FOUND AND TARGET endurance_sim_camera)
+  add_executable(bench_dock_dynamics bench/bench_dock_dynamics.cpp)
+  target_compile_definitions(bench_dock_dynamics PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_include_directories(bench_dock_dynamics SYSTEM PRIVATE ${endurance_mission_INCLUDE_DIRS}
+    ${endurance_sim_INCLUDE_DIRS})
+  target_link_libraries(bench_dock_dynamics ${PROJECT_NAME}_core endurance_mission_core
+    endurance_sim_camera endurance_sim_core ${OpenCV_LIBRARIES})
+  install(TARGETS bench_dock_dynamics RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_core
     test/test_main.cpp

@@ -13,6 +13,9 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>actionlib</depend>
+  <!-- bench_dock_dynamics only: the simulator's and the controller's ROS-free cores -->
+  <build_depend>endurance_mission</build_depend>
+  <build_depend>endurance_sim</build_depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>

@@ -434,7 +434,9 @@ int main() {
   std::printf("BENCH dock_mean_px %.2f px\n", n_px ? sum_px / n_px : -1.0);
 
   // Docking: 50 randomized ascents from anywhere within r_max of the hole, with a water current
-  // and angle noise, through the state machine and the kinematic vehicle.
+  // and angle noise, through the state machine and the kinematic vehicle (dock_kinematic_*; the
+  // figures dock_success_pct and dock_lateral_sigma_cm come from bench_dock_dynamics, through the
+  // simulator's full dynamics).
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int success = 0;
@@ -482,8 +484,8 @@ int main() {
     sum_sq += w.sum_sq_rise;
     n_sq += w.n_rise;
   }
-  std::printf("BENCH dock_success_pct %.1f %%\n", 100.0 * success / runs);
-  std::printf("BENCH dock_lateral_sigma_cm %.2f cm\n",
+  std::printf("BENCH dock_kinematic_success_pct %.1f %%\n", 100.0 * success / runs);
+  std::printf("BENCH dock_kinematic_lateral_sigma_cm %.2f cm\n",
               n_sq ? 100.0 * std::sqrt(sum_sq / n_sq) : -1.0);
   return 0;
 }
