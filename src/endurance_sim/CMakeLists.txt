@@ -120,6 +120,15 @@ if(CATKIN_ENABLE_TESTING)
     LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   target_link_libraries(test_${PROJECT_NAME}_emulators ${PROJECT_NAME}_emulators)
 
+  # Sonde-side emulators: winch drive on the sim clock, hanging sonde, altimeter.
+  catkin_add_gtest(test_${PROJECT_NAME}_sonde_emulators
+    test/test_main.cpp
+    test/test_sonde_emulators.cpp
+  )
+  target_compile_definitions(test_${PROJECT_NAME}_sonde_emulators PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_${PROJECT_NAME}_sonde_emulators ${PROJECT_NAME}_emulators)
+
   add_rostest(test/lake_sim.test)
   add_rostest(test/lake_sim_bad_world.test)
   add_rostest(test/device_emulators.test)

@@ -1,6 +1,7 @@
 #include "endurance_sim/emulators/device_models.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -117,6 +118,7 @@ EmulatorConfig EmulatorConfig::load(const std::string& path) {
   c.altimeter.max_range = l["max_range"].asDouble(0.5, 999.0, "m");
   c.altimeter.soft_bottom_depth = l["soft_bottom_depth"].asDouble(0.0, kBig, "m");
   c.altimeter.soft_bottom_dropout = l["soft_bottom_dropout"].asDouble(0.0, 1.0, "");
+  c.altimeter.offset_below_sonde = l["offset_below_sonde"].asDouble(0.0, 2.0, "m", 0.0);
 
   const YamlField s = root["sonde"];
   c.sonde.port = portField(s["port"]);
@@ -146,6 +148,9 @@ EmulatorConfig EmulatorConfig::load(const std::string& path) {
   c.spooler.max_speed = w["max_speed"].asDouble(0.01, 10.0, "m/s");
   c.spooler.idle_current = w["idle_current"].asDouble(0.0, 50.0, "A");
   c.spooler.current_per_speed = w["current_per_speed"].asDouble(0.0, 100.0, "A s/m");
+  c.spooler.unloaded_current =
+      w["unloaded_current"].asDouble(0.0, c.spooler.idle_current, "A",
+                                     std::min(c.spooler.idle_current, c.spooler.unloaded_current));
 
   c.disconnect_duration = root["device_disconnect_duration"].asDouble(0.1, 600.0, "s");
   return c;
@@ -445,7 +450,8 @@ AltimeterModel::AltimeterModel(const AltimeterConfig& config, std::uint32_t seed
 double AltimeterModel::range(const Eigen::Vector3d& sonde_position, const LakeWorld& world,
                              const FaultSet& faults) {
   const double bottom_depth = world.depthAt(sonde_position.x(), sonde_position.y());
-  const double r = sonde_position.z() - world.bottomZ(sonde_position.x(), sonde_position.y());
+  const double r = sonde_position.z() - config_.offset_below_sonde -
+                   world.bottomZ(sonde_position.x(), sonde_position.y());
   const bool soft = bottom_depth > config_.soft_bottom_depth;
   if (faults.active(Fault::kAltimeterDropout) || r > config_.max_range || r < 0.0 ||
       (soft && chance(rng_, config_.soft_bottom_dropout))) {
@@ -493,10 +499,34 @@ Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, dou
   return p;
 }
 
+SondeHang hangSonde(const VehicleState& state, double hull_height, double offset_below_hull,
+                    double face_below_port, double payout, const LakeWorld& world) {
+  SondeHang h;
+  h.port = sondePosition(state, hull_height, offset_below_hull, payout);
+  const double bottom = world.bottomZ(h.port.x(), h.port.y());
+  const double free_face = h.port.z() - face_below_port;  // where the cable alone would put it
+  if (free_face <= bottom) {
+    h.on_bottom = true;
+    h.slack = bottom - free_face;
+    h.port.z() = bottom + face_below_port;
+  }
+  h.face = h.port - Eigen::Vector3d(0.0, 0.0, face_below_port);
+  h.height = std::max(0.0, h.face.z() - bottom);
+  return h;
+}
+
 // --------------------------------------------------------------------------------- spooler
 SpoolerModel::SpoolerModel(const SpoolerConfig& config) : config_(config) {}
 
 double SpoolerModel::payout() const { return std::max(0.0, position_ / config_.counts_per_meter); }
+
+double SpoolerModel::current() const {
+  if (!loaded_) {
+    return config_.unloaded_current;
+  }
+  return config_.idle_current +
+         config_.current_per_speed * std::abs(velocity_) / config_.counts_per_meter;
+}
 
 std::string SpoolerModel::handle(const std::uint8_t* data, std::size_t n) {
   std::string out;
@@ -529,12 +559,9 @@ std::string SpoolerModel::reply(const std::string& line) {
       case copley::kRegMotorPosition:
         r.value = positionCounts();
         break;
-      case copley::kRegActualCurrent: {
-        const double amps = config_.idle_current + config_.current_per_speed * std::abs(velocity_) /
-                                                       config_.counts_per_meter;
-        r.value = std::llround(amps / copley::kCurrentAmpsPerUnit);
+      case copley::kRegActualCurrent:
+        r.value = std::llround(current() / copley::kCurrentAmpsPerUnit);
         break;
-      }
       case copley::kRegEventStatus:
         r.value = moving_ ? (1 << 27) : 0;  // bit 27: trajectory generator running
         break;
@@ -582,6 +609,28 @@ std::string SpoolerModel::reply(const std::string& line) {
       r.error_code = 10;
   }
   return copley::encodeReply(r);
+}
+
+double SpoolerModel::advanceTo(double time) {
+  if (!std::isfinite(time)) {
+    return 0.0;
+  }
+  if (!have_time_ || time < time_) {
+    have_time_ = true;
+    time_ = time;
+    return 0.0;
+  }
+  double dt = time - time_;
+  time_ = time;
+  if (dt > kMaxGap) {
+    return dt;
+  }
+  while (dt > 0.0) {
+    const double h = std::min(dt, kMaxStep);
+    step(h);
+    dt -= h;
+  }
+  return 0.0;
 }
 
 void SpoolerModel::step(double dt) {

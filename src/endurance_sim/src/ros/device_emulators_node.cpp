@@ -3,11 +3,15 @@
 // error models of config/sim_sensors.yaml; the drivers of endurance_driver connect to them
 // exactly as to the vehicle's ports. Faults are switched by the sim/set_fault service.
 #include <endurance_driver/protocol/pa500.h>
+#include <endurance_msgs/ContactState.h>
 #include <endurance_msgs/SetFault.h>
+#include <geometry_msgs/PointStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Range.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +66,13 @@ class DeviceEmulatorsRos {
     truth_sub_ = nh_.subscribe("sim/ground_truth", 20, &DeviceEmulatorsRos::onTruth, this,
                                ros::TransportHints().tcpNoDelay());
     fault_srv_ = nh_.advertiseService("sim/set_fault", &DeviceEmulatorsRos::onSetFault, this);
+    // Ground truth of the sonde (simulation only): pressure port in map, height of the altimeter
+    // face above the floor, and its bottom contacts (max_penetration = the most slack cable).
+    sonde_truth_pub_ = nh_.advertise<geometry_msgs::PointStamped>("sim/sonde_truth", 10);
+    sonde_height_pub_ = nh_.advertise<sensor_msgs::Range>("sim/sonde_height", 10);
+    sonde_contacts_pub_ = nh_.advertise<endurance_msgs::ContactState>("sim/sonde_contacts", 10);
+    timers_.push_back(nh_.createTimer(ros::Duration(1.0 / kSondeTruthRate),
+                                      [this](const ros::TimerEvent&) { publishSondeTruth(); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.ahrs.rate),
                                       [this](const ros::TimerEvent& e) { sendAhrs(e); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.dvl.rate),
@@ -74,14 +85,15 @@ class DeviceEmulatorsRos {
                                       [this](const ros::TimerEvent&) { sendAltimeter(); }));
     timers_.push_back(nh_.createTimer(ros::Duration(1.0 / config_.sonde.rate),
                                       [this](const ros::TimerEvent&) { sendSonde(); }));
-    timers_.push_back(nh_.createTimer(ros::Duration(0.02), [this](const ros::TimerEvent& e) {
-      const double dt = (e.current_real - e.last_real).toSec();
-      if (dt > 0.0 && dt < 1.0) {
-        spooler_->step(dt);
-      }
-    }));
-    // Connections are made in wall time, whatever the sim's real-time factor.
-    poll_timer_ = nh_.createWallTimer(ros::WallDuration(0.02),
+    // The winch moves on sim time: this timer keeps it going between the driver's polls, which
+    // also advance it (pollAll) so that a command starts, and a reply reports the drum, at the sim
+    // instant it is exchanged, whatever the real-time factor.
+    timers_.push_back(nh_.createTimer(ros::Duration(kSpoolerTimerPeriod),
+                                      [this](const ros::TimerEvent&) { advanceWinch(); }));
+    // Connections are made and commands answered in wall time, whatever the sim's real-time
+    // factor: every 5 ms, so that a polled device (the winch drive) answers within a few ms of
+    // wall clock, which at 10 x real time is still well under its driver's 0.1 s poll period.
+    poll_timer_ = nh_.createWallTimer(ros::WallDuration(0.005),
                                       [this](const ros::WallTimerEvent&) { pollAll(); });
     ROS_INFO(
         "device_emulators: AHRS tcp:%d DVL tcp:%d depth tcp:%d,%d USBL udp:%d altimeter "
@@ -120,7 +132,30 @@ class DeviceEmulatorsRos {
     return true;
   }
 
+  // The winch model follows the sim clock (see SpoolerModel::advanceTo).
+  void advanceSpooler() {
+    const ros::Time now = ros::Time::now();
+    if (now.isZero()) {
+      return;  // no /clock yet
+    }
+    const double gap = spooler_->advanceTo(now.toSec());
+    if (gap > 0.0) {
+      ROS_WARN("device_emulators: sim time jumped %.1f s forward; the winch is not moved over it",
+               gap);
+    }
+  }
+
+  // The winch on the sim clock, with the sonde's weight on the cable or not.
+  void advanceWinch() {
+    if (have_truth_) {
+      hang();
+    } else {
+      advanceSpooler();
+    }
+  }
+
   void pollAll() {
+    advanceWinch();
     if (faults_.active(Fault::kDeviceDisconnect) && ros::Time::now() >= reconnect_time_) {
       // The outage is over: the devices come back and the drivers may reconnect.
       faults_.set("device_disconnect", false, nullptr);
@@ -228,9 +263,54 @@ class DeviceEmulatorsRos {
       usbl_sender_->send(endurance_driver::protocol::psimssb::encode(fix));
     }
   }
-  Eigen::Vector3d sondeAt() const {
-    return sondePosition(truth_.state, config_.hull_height, config_.sonde.offset_below_hull,
-                         spooler_->payout(), world_.get());
+  // The sonde where the winch has put it now; counts its touches of the floor (a touch is a
+  // bottom contact event, however long it lasts) and takes its weight off the cable meanwhile.
+  SondeHang hang() {
+    advanceSpooler();
+    const SondeHang h =
+        hangSonde(truth_.state, config_.hull_height, config_.sonde.offset_below_hull,
+                  config_.altimeter.offset_below_sonde, spooler_->payout(), *world_);
+    if (h.on_bottom && !sonde_on_bottom_) {
+      ++sonde_bottom_contacts_;
+      ROS_WARN("device_emulators: the sonde touched the lake floor (contact %u, %.2f m slack)",
+               sonde_bottom_contacts_, h.slack);
+    }
+    sonde_on_bottom_ = h.on_bottom;
+    sonde_max_slack_ = std::max(sonde_max_slack_, h.slack);
+    spooler_->setCableLoaded(!h.on_bottom);
+    return h;
+  }
+  Eigen::Vector3d sondeAt() { return hang().port; }
+
+  // Simulation only: where the sonde really is, for tests and the bottom camera.
+  void publishSondeTruth() {
+    if (!have_truth_) {
+      return;
+    }
+    const SondeHang h = hang();
+    const ros::Time stamp = ros::Time::now();
+    geometry_msgs::PointStamped port;
+    port.header.stamp = stamp;
+    port.header.frame_id = "map";
+    port.point.x = h.port.x();
+    port.point.y = h.port.y();
+    port.point.z = h.port.z();
+    sonde_truth_pub_.publish(port);
+    sensor_msgs::Range height;
+    height.header.stamp = stamp;
+    height.header.frame_id = "sonde_altimeter_link";
+    height.radiation_type = sensor_msgs::Range::ULTRASOUND;
+    height.min_range = 0.0f;
+    height.max_range = 1.0e4f;
+    height.range = static_cast<float>(h.height);
+    sonde_height_pub_.publish(height);
+    endurance_msgs::ContactState contacts;
+    contacts.header.stamp = stamp;
+    contacts.header.frame_id = "map";
+    contacts.bottom_contacts = sonde_bottom_contacts_;
+    contacts.touching_bottom = h.on_bottom;
+    contacts.max_penetration = sonde_max_slack_;
+    sonde_contacts_pub_.publish(contacts);
   }
   void sendAltimeter() {
     if (have_truth_ && !disconnected()) {
@@ -257,10 +337,20 @@ class DeviceEmulatorsRos {
     return true;
   }
 
+  static constexpr double kSpoolerTimerPeriod = 0.02;  // [s] sim, between the driver's polls
+  static constexpr double kSondeTruthRate = 20.0;      // [Hz] sim
+  static constexpr double kMaxSpoolerGap = 60.0;       // [s] sim; a longer gap is a clock jump
+
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::Subscriber truth_sub_;
   ros::ServiceServer fault_srv_;
+  ros::Publisher sonde_truth_pub_;
+  ros::Publisher sonde_height_pub_;
+  ros::Publisher sonde_contacts_pub_;
+  bool sonde_on_bottom_ = false;
+  std::uint32_t sonde_bottom_contacts_ = 0;
+  double sonde_max_slack_ = 0.0;  // [m]
   std::vector<ros::Timer> timers_;
   ros::WallTimer poll_timer_;
   std::shared_ptr<const LakeWorld> world_;

@@ -77,6 +77,10 @@ struct AltimeterConfig {
   double rate = 10.0;
   double noise = 0.01, max_range = 50.0;
   double soft_bottom_depth = 30.0, soft_bottom_dropout = 0.3;
+  // [m] transducer face below the sonde's pressure port: the sonde's lowest point (optional field
+  // `offset_below_sonde`, 0 = at the port). endurance_sonde's `altimeter_offset` is the same
+  // length.
+  double offset_below_sonde = 0.0;
 };
 
 struct SondeConfig {
@@ -96,6 +100,9 @@ struct SpoolerConfig {
   double max_speed = 0.5;           // [m/s] motor limit
   double idle_current = 0.4;        // [A]
   double current_per_speed = 3.0;   // [A per m/s]
+  // [A] with the sonde resting on the floor: no weight on the cable, only the drum's friction
+  // (optional field `unloaded_current`).
+  double unloaded_current = 0.05;
 };
 
 // config/sim_sensors.yaml.
@@ -214,9 +221,11 @@ class UsblModel {
 class AltimeterModel {
  public:
   AltimeterModel(const AltimeterConfig& config, std::uint32_t seed);
-  // Returns the range [m] printed (NaN = no echo) for a sonde at `sonde_position` (map).
+  // Returns the range [m] printed (NaN = no echo) for a sonde whose pressure port is at
+  // `sonde_position` (map); the range is measured from the face, offset_below_sonde lower.
   double range(const Eigen::Vector3d& sonde_position, const LakeWorld& world,
                const FaultSet& faults);
+  const AltimeterConfig& config() const { return config_; }
 
  private:
   AltimeterConfig config_;
@@ -248,7 +257,19 @@ class SpoolerModel {
   // Feeds bytes from the host; returns the reply bytes (one reply per command line).
   std::string handle(const std::uint8_t* data, std::size_t n);
   void step(double dt);
-  double payout() const;  // [m] cable paid out, >= 0
+  // Steps the drive from the instant of the previous call to `time` [s, sim clock] in sub-steps
+  // of kMaxStep: the interval is what the sim really advanced, however late the caller runs (at a
+  // real-time factor of 0 or 100, a few ms of wall clock are seconds of sim time, which the drive
+  // keeps running through). The first call only sets the clock. A clock that goes back (the
+  // simulator restarted) or leaps further than kMaxGap is a jump, not motion: the drive does not
+  // move and restarts from `time`. Returns the length of a forward jump [s], else 0.
+  double advanceTo(double time);
+  static constexpr double kMaxStep = 0.01;  // [s]
+  static constexpr double kMaxGap = 60.0;   // [s]
+  double payout() const;                    // [m] cable paid out, >= 0
+  // False while the sonde rests on the floor: the motor current drops to unloaded_current.
+  void setCableLoaded(bool loaded) { loaded_ = loaded; }
+  double current() const;  // [A] what the drive reports
   std::int64_t positionCounts() const { return static_cast<std::int64_t>(std::llround(position_)); }
 
  private:
@@ -264,12 +285,29 @@ class SpoolerModel {
   double move_velocity_ = 0.0;        // [counts/s] trajectory max velocity
   double move_accel_ = 0.0;           // [counts/s^2]
   bool moving_ = false;
+  bool loaded_ = true;
+  bool have_time_ = false;
+  double time_ = 0.0;  // [s] sim instant the drive has been stepped to
 };
 
 // Where the sonde hangs: `offset` below the hull bottom plus the cable paid out, never below the
 // lake bottom (the cable goes slack when the sonde sits on the sediment).
 Eigen::Vector3d sondePosition(const VehicleState& state, double hull_height, double offset,
                               double payout = 0.0, const LakeWorld* world = nullptr);
+
+// The hanging sonde against the lake floor, for the instruments and the simulator's truth.
+struct SondeHang {
+  Eigen::Vector3d port = Eigen::Vector3d::Zero();  // [m] map, pressure port (what the sonde reads)
+  Eigen::Vector3d face = Eigen::Vector3d::Zero();  // [m] map, altimeter face: the lowest point
+  double height = 0.0;     // [m] face above the bottom straight below it, >= 0
+  bool on_bottom = false;  // the face touches the floor (the cable is as long as the water or more)
+  double slack = 0.0;      // [m] cable paid out beyond the point where the sonde touched, >= 0
+};
+
+// Cable straight down from `offset_below_hull` under the hull bottom, plus the payout; the sonde
+// stops with its face on the floor and the rest of the cable lies slack.
+SondeHang hangSonde(const VehicleState& state, double hull_height, double offset_below_hull,
+                    double face_below_port, double payout, const LakeWorld& world);
 
 }  // namespace emulators
 }  // namespace endurance_sim
