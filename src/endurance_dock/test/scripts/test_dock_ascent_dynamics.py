@@ -179,6 +179,32 @@ class DockDynamics(unittest.TestCase):
         self.assertLess(max(inside), self.hole_radius - self.hull_radius)
 
 
+    def test_3_camera_wrote_hand_labels(self):
+        # upward_camera's ~labels_file: one row per image, `stamp,u,v` as a person labels by
+        # hand (u, v empty while the lit light is not in the image).
+        with open(rospy.get_param('~labels_file')) as f:
+            lines = f.read().splitlines()
+        self.assertEqual(lines[0], 'stamp,u,v')
+        rows = [line.split(',') for line in lines[1:]]
+        self.assertGreater(len(rows), 100)
+        labelled = 0
+        previous = -1.0
+        for stamp, u, v in rows:
+            secs, nsecs = stamp.split('.')
+            self.assertEqual(len(nsecs), 9)
+            t = int(secs) + int(nsecs) * 1e-9
+            self.assertGreater(t, previous)
+            previous = t
+            if u:
+                labelled += 1
+                self.assertTrue(0.0 <= float(u) <= 639.0 and 0.0 <= float(v) <= 479.0)
+            else:
+                self.assertEqual(v, '')
+        # The light blinks with a duty of 0.5 and is in view for most of the ascent.
+        self.assertGreater(labelled, 0.2 * len(rows))
+        self.assertLess(labelled, 0.8 * len(rows))
+
+
 if __name__ == '__main__':
     rospy.init_node('test_dock_ascent_dynamics')
     rosunit.unitrun('endurance_dock', 'dock_ascent_dynamics', DockDynamics)
