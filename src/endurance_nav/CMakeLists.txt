@@ -106,6 +106,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_replay_test test/test_main.cpp test/test_replay.cpp)
   if(TARGET ${PROJECT_NAME}_replay_test)
     target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_ros)
+    target_compile_definitions(${PROJECT_NAME}_replay_test PRIVATE
+      TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
     add_dependencies(${PROJECT_NAME}_replay_test ${catkin_EXPORTED_TARGETS})
   endif()
   # The nodelet in a manager, fed through its topics.

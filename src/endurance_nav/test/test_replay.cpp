@@ -67,6 +67,26 @@ TEST(Replay, FinalPoseWithinToleranceOfGroundTruth) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Replay, RecordedSimulatorMissionRegression) {
+  // A mission recorded from the simulated lake through the real drivers (test/data/PROVENANCE.md):
+  // 40 m out and back from 5 m east of the melt hole. Stated tolerances: the final aided pose
+  // within 1.5 m of the ground truth, DR within 2 m; the dead-reckoned path length within 5 % of
+  // the true one (69.9 m: from x = 5 m out to 40 m and back to the hole, from the bag's 10 Hz
+  // ground truth).
+  ReplayOptions options;
+  options.bag = std::string(TEST_DATA_DIR) + "/sim_out_and_back.bag";
+  options.initial_position = Eigen::Vector3d(5.0, 0.0, -5.0);
+  const ReplayResult r = replayBag(options);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.have_truth);
+  EXPECT_EQ(r.mounting_source, "tf_static in the bag");
+  EXPECT_GT(r.input_messages, 20000u);
+  EXPECT_NEAR(r.distance, 69.9, 3.5);
+  EXPECT_LT(r.return_error_aided, 1.5);
+  EXPECT_LT(r.return_error_dr, 2.0);
+  EXPECT_GT(r.fixes_accepted, 10u);
+}
+
 TEST(Replay, MissingBagIsAClearError) {
   ReplayOptions options;
   options.bag = "/nonexistent/mission.bag";

@@ -1,9 +1,11 @@
-// nav_replay --bag FILE --out DIR [--no-usbl]
+// nav_replay --bag FILE --out DIR [--no-usbl] [--initial-position X,Y,Z]
 // Re-navigates a mission bag offline (no roscore) and writes trajectory_dr.csv,
 // trajectory_aided.csv, fixes.csv, ground_truth.csv and error_over_time.csv (when sim/ground_truth
-// is in the bag) and summary.json into DIR.
+// is in the bag) and summary.json into DIR. --initial-position: where the vehicle was deployed
+// [m] in map (default the melt hole, 0,0,0).
 #include "endurance_nav/replay.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -18,15 +20,29 @@ int main(int argc, char** argv) {
       options.out_dir = argv[++i];
     } else if (arg == "--no-usbl") {
       options.use_usbl = false;
+    } else if (arg == "--initial-position" && i + 1 < argc) {
+      double x = 0.0, y = 0.0, z = 0.0;
+      char tail = 0;
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3 ||
+          !(std::abs(x) < 1e5 && std::abs(y) < 1e5 && std::abs(z) < 1e4)) {
+        std::fprintf(stderr,
+                     "nav_replay: --initial-position '%s' must be X,Y,Z in metres (|x|, |y| < "
+                     "1e5, |z| < 1e4)\n",
+                     argv[i]);
+        return 2;
+      }
+      options.initial_position = Eigen::Vector3d(x, y, z);
     } else {
       std::fprintf(stderr,
-                   "usage: nav_replay --bag FILE --out DIR [--no-usbl]\n(unknown argument '%s')\n",
+                   "usage: nav_replay --bag FILE --out DIR [--no-usbl] [--initial-position "
+                   "X,Y,Z]\n(unknown argument '%s')\n",
                    arg.c_str());
       return 2;
     }
   }
   if (options.bag.empty() || options.out_dir.empty()) {
-    std::fprintf(stderr, "usage: nav_replay --bag FILE --out DIR [--no-usbl]\n");
+    std::fprintf(stderr,
+                 "usage: nav_replay --bag FILE --out DIR [--no-usbl] [--initial-position X,Y,Z]\n");
     return 2;
   }
   const auto r = endurance_nav::replayBag(options);

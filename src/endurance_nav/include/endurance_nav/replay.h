@@ -14,6 +14,7 @@ struct ReplayOptions {
   std::string out_dir;            // empty: no files written (benchmarks)
   bool use_usbl = true;           // false: DR only (--no-usbl)
   double trajectory_rate = 10.0;  // [Hz] CSV decimation
+  Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();  // [m] map, deployment point
   // Topics are matched by suffix so a namespaced recording works unchanged.
   std::string imu_topic = "imu/data";
   std::string dvl_topic = "dvl/data";

@@ -78,6 +78,7 @@ ReplayResult replayBag(const ReplayOptions& o) {
     }
     NavFilterConfig config;
     applyMounting(mounting, &config);
+    config.initial_position = o.initial_position;
     config.validate();
 
     if (!o.out_dir.empty()) ::mkdir(o.out_dir.c_str(), 0755);
