@@ -20,7 +20,8 @@ ice_pick_timeout: 120.0              # [s] give up if never stable
 
 # Bottom prior: vehicle depth + dvl_depth_offset + DVL altitude (sigma prior_sigma), unless a
 # known bottom depth at the grid point is given (> 0)
-dvl_depth_offset: 0.0            # [m] DVL transducer below the vehicle depth reference
+dvl_depth_offset: 0.86           # [m] DVL transducer below the vehicle depth reference (base_link;
+                                 # dvl_link in the URDF; code default 0)
 dvl_timeout: 5.0                 # [s] older DVL altitudes are not used
 prior_sigma: 0.5                 # [m] slope + lateral offset between the DVL spot and the sonde
 known_bottom_depth: -1.0         # [m] <= 0: none
@@ -42,7 +43,8 @@ max_acceleration: 0.15           # [m/s^2]
 max_jerk: 0.3                    # [m/s^3]
 
 # Cast
-spooler_depth_offset: 0.3        # [m] cable exit below the vehicle depth reference
+spooler_depth_offset: 0.8        # [m] cable exit below the vehicle depth reference (base_link;
+                                 # spooler_link in the URDF; code default 0.3)
 default_target_height: 1.0       # [m] above the bottom (goal 0 = this)
 default_descent_speed: 0.25      # [m/s]
 default_ascent_speed: 0.5        # [m/s]

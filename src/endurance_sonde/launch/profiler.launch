@@ -3,11 +3,14 @@
   <arg name="manager" default="sonde_manager" doc="nodelet manager to load into"/>
   <arg name="start_manager" default="true" doc="start a manager of that name here"/>
   <arg name="config" default="$(find endurance_sonde)/config/profiler.yaml"/>
+  <arg name="odom" default="nav/odom"
+       doc="vehicle odometry (nav/odom from the navigation filter; sim/ground_truth without one)"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)"
         args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="profiler" output="screen"
         args="load endurance_sonde/ProfilerNodelet $(arg manager)">
     <rosparam command="load" file="$(arg config)"/>
+    <remap from="nav/odom" to="$(arg odom)"/>
   </node>
 </launch>

@@ -319,18 +319,22 @@ SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
   return cmd;
 }
 
-void ProfilerRos::publishCommand(const SpoolCommandOut& cmd, const ros::Time& now) {
-  endurance_msgs::SpoolerCommand msg;
-  msg.header.stamp = now;
-  msg.header.frame_id = spooler_frame_;
-  if (cmd.mode == SpoolCommandOut::Mode::VELOCITY) {
-    msg.command = endurance_msgs::SpoolerCommand::VELOCITY;
-    msg.payout_rate = cmd.payout_rate;
-    msg.max_accel = profiler_->config().limits.max_acceleration;
-  } else {
-    msg.command = endurance_msgs::SpoolerCommand::STOP;
+void ProfilerRos::publishCommand(const SpoolCommandOut& cmd, const ros::Time& now, bool force) {
+  // One winch command per new drive state (plus every change of mode, and a keep-alive): the
+  // driver writes each command to the drive and waits for its reply before it polls the drive
+  // again, so commands sent faster than the drive is read (control_rate vs its ~10 Hz poll)
+  // would only delay the next spooler state; on a 9600 baud line they would also fill it.
+  const bool mode_changed = !have_sent_command_ || cmd.mode != last_command_.mode;
+  const bool new_state = spooler_received_ != last_command_state_;
+  const bool keep_alive =
+      (now - last_command_sent_).toSec() >= kCommandKeepAlive || now < last_command_sent_;
+  if (force || mode_changed || new_state || keep_alive) {
+    publishSpoolerCommand(cmd, now);
+    have_sent_command_ = true;
+    last_command_ = cmd;
+    last_command_state_ = spooler_received_;
+    last_command_sent_ = now;
   }
-  command_pub_.publish(msg);
   std_msgs::Bool led;
   led.data = cmd.led_on;
   led_pub_.publish(led);
@@ -342,7 +346,27 @@ void ProfilerRos::publishCommand(const SpoolCommandOut& cmd, const ros::Time& no
   }
 }
 
-void ProfilerRos::publishSafeStop(const ros::Time& now) { publishCommand(SpoolCommandOut(), now); }
+void ProfilerRos::publishSpoolerCommand(const SpoolCommandOut& cmd, const ros::Time& now) {
+  endurance_msgs::SpoolerCommand msg;
+  msg.header.stamp = now;
+  msg.header.frame_id = spooler_frame_;
+  if (cmd.mode == SpoolCommandOut::Mode::VELOCITY) {
+    msg.command = endurance_msgs::SpoolerCommand::VELOCITY;
+    msg.payout_rate = cmd.payout_rate;
+    // The driver clamps a VELOCITY command to max_rate (its own default when <= 0, 0.2 m/s):
+    // the profiler's limit is the one that applies, or the cable lags the reference and the
+    // following-error check stops the cast.
+    msg.max_rate = profiler_->config().limits.max_velocity;
+    msg.max_accel = profiler_->config().limits.max_acceleration;
+  } else {
+    msg.command = endurance_msgs::SpoolerCommand::STOP;
+  }
+  command_pub_.publish(msg);
+}
+
+void ProfilerRos::publishSafeStop(const ros::Time& now) {
+  publishCommand(SpoolCommandOut(), now, true);
+}
 
 void ProfilerRos::publishGeometry(const ros::Time& now) {
   const HeightEstimate e = profiler_->estimator().estimate(now.toSec());

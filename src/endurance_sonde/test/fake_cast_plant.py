@@ -15,7 +15,9 @@ class FakePlant:
     def __init__(self):
         self.bottom = rospy.get_param("~bottom_depth", 10.0)
         self.vehicle_depth = rospy.get_param("~vehicle_depth", 4.0)
-        self.spooler_offset = rospy.get_param("~spooler_offset", 0.3)
+        # Offsets below the vehicle's depth reference, as in config/profiler.yaml (the URDF's).
+        self.spooler_offset = rospy.get_param("~spooler_offset", 0.8)
+        self.dvl_offset = rospy.get_param("~dvl_offset", 0.86)
         self.altimeter_offset = rospy.get_param("~altimeter_offset", 0.3)
         self.payout = 0.0
         self.rate = 0.0
@@ -109,7 +111,8 @@ class FakePlant:
         d.header.stamp = now
         d.header.frame_id = "dvl_link"
         d.bottom_lock = True
-        d.altitude = self.bottom - self.vehicle_depth + 0.2  # the DVL sees a slightly deeper spot
+        # The DVL sees a slightly deeper spot.
+        d.altitude = self.bottom - self.vehicle_depth - self.dvl_offset + 0.2
         self.dvl_pub.publish(d)
 
 

@@ -50,7 +50,10 @@ class ProfilerRos {
 
   // All below: call with mutex_ held.
   SpoolCommandOut stepLocked(const ros::Time& now);
-  void publishCommand(const SpoolCommandOut& cmd, const ros::Time& now);
+  // Sends the winch command when the drive has a new state to act on, the mode changed, the
+  // keep-alive is due or `force`; the LED and picture triggers every time.
+  void publishCommand(const SpoolCommandOut& cmd, const ros::Time& now, bool force = false);
+  void publishSpoolerCommand(const SpoolCommandOut& cmd, const ros::Time& now);
   void publishSafeStop(const ros::Time& now);
   void publishGeometry(const ros::Time& now);
   void setPriorLocked(const ros::Time& now);
@@ -94,6 +97,12 @@ class ProfilerRos {
   ros::Time cast_start_;
   geometry_msgs::Point cast_position_;
   double last_sonde_depth_ = 0.0;
+
+  static constexpr double kCommandKeepAlive = 0.5;  // [s] longest interval between commands
+  bool have_sent_command_ = false;
+  SpoolCommandOut last_command_;
+  ros::Time last_command_state_;  // arrival of the spooler state the last command answered
+  ros::Time last_command_sent_;
 
   ros::Publisher command_pub_;
   ros::Publisher led_pub_;

@@ -1,0 +1,102 @@
+# Device emulators for the profiler's end-to-end rostest (profiler_e2e.test): a copy of the
+# workspace's config/sim_sensors.yaml with the ports moved from 5101-5108 to 5201-5208, so that the
+# test cannot collide with a simulation (or another test) on the default ports. Every other
+# difference from that file is marked "e2e:".
+# Device emulators of endurance_sim (node `device_emulators`): what each simulated instrument
+# serves on 127.0.0.1, at which rate, and its error model. Every error parameter cites its source.
+# Mounts are in base_link [m] and agree with src/endurance_mission/urdf/endurance.urdf.
+# Numbers in exponent form must be written 1.0e+5 (YAML 1.1 of rosparam).
+seed: 20240615                 # random generator seed: runs are reproducible
+
+ahrs:                          # LORD MicroStrain 3DM-GX5-25, MIP binary over TCP
+  port: 5201
+  rate: 100.0                  # [Hz] seed vehicle's AHRS rate (issue 3)
+  mount: [0.0, 0.0, 0.10]      # [m] imu_link
+  heading_bias: 0.035          # [rad] ~2 deg: magnetic heading bias near the south magnetic pole
+                               # (seed paper: heading errors dominated DR drift)
+  heading_noise: 0.0087        # [rad] 1-sigma, 0.5 deg: 3DM-GX5-25 datasheet dynamic heading accuracy
+  attitude_noise: 0.0035       # [rad] 1-sigma roll/pitch, 0.2 deg: 3DM-GX5-25 datasheet
+  gyro_noise: 0.0015           # [rad/s] 1-sigma per sample: datasheet noise density 0.005 deg/s/rtHz x sqrt(100 Hz) x ~3
+  gyro_bias: 0.0002            # [rad/s] constant per axis, ~8 deg/h in-run bias stability (datasheet)
+  accel_noise: 0.002           # [m/s^2] 1-sigma: datasheet 25 ug/rtHz x sqrt(100 Hz) x ~8
+
+dvl:                           # Teledyne RDI Workhorse Navigator 600 kHz, PD0 over TCP
+  port: 5202
+  rate: 5.0                    # [Hz] seed vehicle ~5 Hz (issue 3)
+  mount: [0.30, 0.0, -0.86]    # [m] dvl_link, beams 30 deg from vertical, Janus
+  beam_angle: 30.0             # [deg] (PD0 carries degrees)
+  velocity_noise: 0.003        # [m/s] 1-sigma per axis: Workhorse 600 kHz BT single-ping std ~0.3 % of
+                               # 1 m/s at 5 Hz averaging (RDI Workhorse Navigator datasheet)
+  scale_factor_bias: 0.002     # [-] +0.2 % velocity scale error: datasheet long-term accuracy +-0.2 %
+  range_noise: 0.02            # [m] 1-sigma slant range
+  min_range: 0.7               # [m] minimum altitude for bottom track (datasheet 0.7 m; seed
+                               # Mission 15 lost bottom lock when the vehicle sat too low)
+  max_range: 90.0              # [m] 600 kHz bottom-track range (datasheet)
+  bubbles_dropout: 0.6         # [-] probability a ping is lost under fault dvl_bubbles (seed Mission 2:
+                               # melt bubbles under the ice blinded the DVL)
+  bubbles_velocity_noise: 0.05 # [m/s] extra 1-sigma under dvl_bubbles
+
+depth:                         # two Paroscientific Digiquartz 8CDP-series, P4 continuous, over TCP
+  rate: 10.0                   # [Hz] each (issue 3)
+  resolution: 0.006            # [m] 6 mm depth resolution (issue 3, seed vehicle depth sensors)
+  noise: 0.002                 # [m] 1-sigma: Digiquartz 0.01 % FS of 20 m range
+  unit: psi                    # Paroscientific UN=1 (the driver's default unit)
+  sensors:
+    - {name: depth_fwd, port: 5203, address: 1, mount: [0.70, 0.0, -0.30]}
+    - {name: depth_aft, port: 5204, address: 2, mount: [-0.70, 0.0, -0.30]}
+
+usbl:                          # Kongsberg HiPAP-class USBL, $PSIMSSB over UDP to the driver's port
+  port: 5205                   # [UDP] destination port on 127.0.0.1
+  mount: [-0.35, 0.25, -0.90]  # [m] usbl_link
+  transponder_code: B01
+  period_min: 2.0              # [s] fixes every 2-5 s (seed paper)
+  period_max: 5.0
+  horizontal_sigma_base: 0.9   # [m] horizontal 1-sigma = base + factor x range, per axis (seed paper)
+  horizontal_sigma_factor: 0.019
+  vertical_sigma: 3.0          # [m] the vertical is unusable in the ice/halocline waveguide (seed paper)
+  dropout: 0.15                # [-] probability a fix is missing (seed paper: intermittent fixes)
+  multipath_depth: 7.0         # [m] water shallower than this at the vehicle causes multipath (seed paper)
+  multipath_glacier_distance: 100.0  # [m] near the glacier face too (seed paper)
+  multipath_offset: 8.0        # [m] offset magnitude, oriented by the vehicle heading against the wall
+  expected_accuracy: true      # print the 1-sigma in the ExpectedAccuracy field
+
+altimeter:                     # Tritech PA500 on the sonde, ASCII range lines over TCP
+  port: 5206
+  rate: 10.0                   # [Hz] (issue 3)
+  noise: 0.01                  # [m] 1-sigma: PA500 resolution 1 mm, accuracy ~1 cm (datasheet)
+  max_range: 50.0              # [m] PA500 at 500 kHz (datasheet)
+  soft_bottom_depth: 30.0      # [m] bottom deeper than this is soft ooze (seed: dropouts over soft bottom)
+  soft_bottom_dropout: 0.3     # [-] probability of no echo there
+                               # (the test's grid point has 39 m of water: every return of the cast
+                               # is subject to these dropouts)
+  offset_below_sonde: 0.3      # e2e: [m] face below the pressure port, the sonde's lowest point, as
+                               # config/profiler.yaml's altimeter_offset (absent = 0 at the port)
+
+sonde:                         # multi-parameter sonde, CSV lines over TCP (driver's default columns)
+  port: 5207
+  rate: 10.0                   # [Hz] (issue 3)
+  columns: "unix_time,depth:m,conductivity:S/m,temperature:degC,pressure:Pa,ph,orp:V,chlorophyll,turbidity,cdom,ambient_light"
+  offset_below_hull: 0.5       # [m] stowed sonde hangs this far below the hull bottom
+  # 1-sigma noise per channel, from typical Hydrolab/YSI sonde specifications.
+  temperature_noise: 0.005     # [degC]
+  conductivity_noise: 0.001    # [S/m]
+  pressure_noise: 50.0         # [Pa]
+  ph_noise: 0.01
+  orp_noise: 0.002             # [V]
+  chlorophyll_noise: 0.02      # [ug/L]
+  turbidity_noise: 0.05        # [NTU]
+  cdom_noise: 0.1              # [ppb]
+  light_noise: 0.05            # [umol/m^2/s]
+
+spooler:                       # Copley Accelnet servo drive of the sonde winch, ASCII over TCP
+  port: 5208
+  node: -1                     # CAN node id (-1: the directly addressed drive)
+  counts_per_meter: 1.0e+5     # [counts/m] of cable (the spooler driver's default)
+  max_payout: 60.0             # [m] cable on the drum (lake max depth ~40 m)
+  max_speed: 0.5               # [m/s] winch motor limit (seed profiler: slow descents, 0.1 m bins)
+  idle_current: 0.4            # [A] holding current
+  current_per_speed: 3.0       # [A per m/s] load of hauling the sonde
+  unloaded_current: 0.05       # e2e: [A] sonde resting on the floor, no weight on the cable (the
+                               # code's default, written out)
+
+device_disconnect_duration: 3.0  # [s] sim time the emulators refuse connections under fault device_disconnect
