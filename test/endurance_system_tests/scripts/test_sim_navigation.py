@@ -189,7 +189,10 @@ class SimNavigationTest(unittest.TestCase):
         rospy.sleep(5.0)
         e_final = rec.error_now()
         e_max = rec.max_error(t_start, rospy.get_time())
-        rospy.loginfo("return error %.2f m, max error %.2f m", e_final, e_max)
+        with rec.lock:
+            t_max = max((e for e in rec.errors if e[0] >= t_start), key=lambda e: e[1])[0]
+        rospy.loginfo("return error %.2f m, max error %.2f m at %.0f s (mission start %.0f s)",
+                      e_final, e_max, t_max, t_start)
         self.assertTrue(math.isfinite(e_max))
         self.assertLess(e_max, max_error)
         self.assertLess(e_final, max_return_error)
