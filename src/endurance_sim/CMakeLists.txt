@@ -87,6 +87,7 @@ endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cmake/camera.cmake")
   include(cmake/camera.cmake)
 endif()
+include(cmake/bottom_camera.cmake)
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_emulators
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,0 +1,145 @@
+// bottom_camera: the sonde's simulated bottom camera. On each picture trigger of the profiler
+// (sonde/image_trigger) it renders the lake floor under the sonde's true position
+// (sim/sonde_truth, from device_emulators), lit when the profiler's LED (sonde/led) is on, and
+// publishes sonde/camera/image_raw (mono8) + sonde/camera/camera_info stamped with the trigger.
+// There is no camera protocol to emulate here: a triggered still camera, as on the sonde.
+//
+// Parameters (private): world_file (required), frame_id ("sonde_camera_optical_frame"),
+//   camera_offset [m] (0.3: the lens below the sonde's pressure port, at the altimeter face),
+//   width, height [px], horizontal_fov [rad], led_gain, led_beam_exponent, attenuation [1/m],
+//   ambient, noise [counts], texture_scale [m] (see BottomCameraSpec), seed.
+#include <geometry_msgs/PointStamped.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Header.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "endurance_sim/camera/bottom_camera_renderer.h"
+#include "endurance_sim/config_error.h"
+
+namespace endurance_sim {
+namespace {
+
+class BottomCameraNode {
+ public:
+  BottomCameraNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
+
+  bool init() {
+    std::string world_file;
+    if (!pnh_.getParam("world_file", world_file) || world_file.empty()) {
+      ROS_FATAL("bottom_camera: parameter '%s' is missing: expected a path to the lake world YAML",
+                pnh_.resolveName("world_file").c_str());
+      return false;
+    }
+    camera::BottomCameraSpec spec;
+    pnh_.param("width", spec.width, spec.width);
+    pnh_.param("height", spec.height, spec.height);
+    pnh_.param("horizontal_fov", spec.horizontal_fov, spec.horizontal_fov);
+    pnh_.param("led_gain", spec.led_gain, spec.led_gain);
+    pnh_.param("led_beam_exponent", spec.led_beam_exponent, spec.led_beam_exponent);
+    pnh_.param("attenuation", spec.attenuation, spec.attenuation);
+    pnh_.param("ambient", spec.ambient, spec.ambient);
+    pnh_.param("noise", spec.noise, spec.noise);
+    pnh_.param("texture_scale", spec.texture_scale, spec.texture_scale);
+    pnh_.param("camera_offset", camera_offset_, camera_offset_);
+    pnh_.param<std::string>("frame_id", frame_id_, "sonde_camera_optical_frame");
+    int seed = 1;
+    pnh_.param("seed", seed, seed);
+    if (!(std::isfinite(camera_offset_) && camera_offset_ >= 0.0 && camera_offset_ <= 2.0)) {
+      ROS_FATAL("bottom_camera: parameter '~camera_offset' = %g outside [0, 2] m", camera_offset_);
+      return false;
+    }
+    const std::string error = spec.validate();
+    if (!error.empty()) {
+      ROS_FATAL("bottom_camera: %s (private parameter of the same name)", error.c_str());
+      return false;
+    }
+    try {
+      world_ = std::make_unique<LakeWorld>(LakeWorld::load(world_file));
+    } catch (const ConfigError& e) {
+      ROS_FATAL("bottom_camera: %s", e.what());
+      return false;
+    }
+    renderer_ = std::make_unique<camera::BottomCameraRenderer>(spec, *world_,
+                                                               static_cast<std::uint32_t>(seed));
+    image_pub_ = nh_.advertise<sensor_msgs::Image>("sonde/camera/image_raw", 5);
+    info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("sonde/camera/camera_info", 5);
+    truth_sub_ = nh_.subscribe("sim/sonde_truth", 5, &BottomCameraNode::onTruth, this);
+    led_sub_ = nh_.subscribe("sonde/led", 5, &BottomCameraNode::onLed, this);
+    trigger_sub_ = nh_.subscribe("sonde/image_trigger", 20, &BottomCameraNode::onTrigger, this);
+    ROS_INFO("bottom_camera: %dx%d, %.2f rad wide, on sonde/image_trigger", spec.width, spec.height,
+             spec.horizontal_fov);
+    return true;
+  }
+
+ private:
+  void onTruth(const geometry_msgs::PointStamped::ConstPtr& msg) {
+    port_ = Eigen::Vector3d(msg->point.x, msg->point.y, msg->point.z);
+    have_truth_ = true;
+  }
+
+  void onLed(const std_msgs::Bool::ConstPtr& msg) { led_on_ = msg->data; }
+
+  void onTrigger(const std_msgs::Header::ConstPtr& trigger) {
+    if (!have_truth_) {
+      ROS_WARN_THROTTLE(5.0, "bottom_camera: trigger before any sim/sonde_truth: no picture");
+      return;
+    }
+    const Eigen::Vector3d lens = port_ - Eigen::Vector3d(0.0, 0.0, camera_offset_);
+    const cv::Mat frame = renderer_->render(lens, 0.0, led_on_);
+    sensor_msgs::Image image;
+    image.header.stamp = trigger->stamp;
+    image.header.frame_id = frame_id_;
+    image.height = static_cast<std::uint32_t>(frame.rows);
+    image.width = static_cast<std::uint32_t>(frame.cols);
+    image.encoding = "mono8";
+    image.is_bigendian = 0;
+    image.step = static_cast<std::uint32_t>(frame.cols);
+    image.data.assign(frame.data, frame.data + frame.total());
+    const camera::BottomCameraIntrinsics k = renderer_->intrinsics();
+    sensor_msgs::CameraInfo info;
+    info.header = image.header;
+    info.height = image.height;
+    info.width = image.width;
+    info.distortion_model = "plumb_bob";
+    info.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+    info.K = {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0};
+    info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+    info.P = {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+    image_pub_.publish(image);
+    info_pub_.publish(info);
+  }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  std::unique_ptr<LakeWorld> world_;
+  std::unique_ptr<camera::BottomCameraRenderer> renderer_;
+  ros::Publisher image_pub_;
+  ros::Publisher info_pub_;
+  ros::Subscriber truth_sub_;
+  ros::Subscriber led_sub_;
+  ros::Subscriber trigger_sub_;
+  std::string frame_id_;
+  double camera_offset_ = 0.3;  // [m]
+  Eigen::Vector3d port_ = Eigen::Vector3d::Zero();
+  bool have_truth_ = false;
+  bool led_on_ = false;
+};
+
+}  // namespace
+}  // namespace endurance_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bottom_camera");
+  endurance_sim::BottomCameraNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+  if (!node.init()) {
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}
