@@ -232,9 +232,22 @@ class TestProfilerEndToEnd(unittest.TestCase):
         filled = [b for b in profile.bins if b.count > 0]
         self.assertEqual(len(filled), len(profile.bins))
         self.assertGreater(profile.bins[-1].depth_bottom, 30.0)
-        # One picture trigger per image the profiler reports.
+        # One picture per trigger, stamped with it, lit by the LED (the floor 1-2 m below), with
+        # its calibration.
         self.assertGreater(result.images_taken, 0)
         self.assertEqual(len(triggers), result.images_taken)
+        self.assertEqual(len(images), result.images_taken)
+        self.assertGreaterEqual(infos, result.images_taken)
+        self.assertEqual([i.header.stamp.to_sec() for i in images], triggers)
+        means = []
+        for image in images:
+            self.assertEqual(image.encoding, "mono8")
+            pixels = bytearray(image.data)
+            means.append(sum(pixels) / len(pixels))
+        # An unlit frame averages ~0.5 counts (ambient light under 3 m of ice and 35 m of water
+        # plus sensor noise); the LED lights the floor, less as the sonde rises the metre.
+        self.assertGreater(min(means), 5.0)
+        self.assertGreater(means[0], 2.0 * means[-1])
         # sonde_link and the cable marker follow the true sonde while it goes down.
         self.assertGreaterEqual(len(geometry), 3)
         for tf_drop, true_drop, cable_end in geometry:
@@ -244,9 +257,10 @@ class TestProfilerEndToEnd(unittest.TestCase):
         self.assertTrue(self.wait_until(lambda: self.payout() < 0.05, 10.0))
         rospy.loginfo("e2e cast: %.1f s sim, final true height %.3f m (estimated %.3f m), "
                       "%d samples, %d images, %d/%d altimeter returns missing, %d bins, "
-                      "longest spooler state gap %.3f s", duration, final_height,
+                      "longest spooler state gap %.3f s, image means %.1f..%.1f", duration, final_height,
                       result.final_height, result.samples, result.images_taken, missing,
-                      len(altimeter), len(profile.bins), self.rec.spooler_gap)
+                      len(altimeter), len(profile.bins), self.rec.spooler_gap, means[0],
+                      means[-1])
 
     def test_c_preempt_mid_descent_retracts(self):
         feedback = []
