@@ -276,6 +276,38 @@ class TestProfilerEndToEnd(unittest.TestCase):
                         "payout %.3f m after the preempt" % self.payout())
         self.assertEqual(self.contacts().bottom_contacts, 0)
 
+    def test_d_profiling_view_shows_what_the_cast_published(self):
+        """rviz/profiling.rviz names the topics and frames the cast published."""
+        import os
+        import rospkg
+        import yaml
+        path = os.path.join(rospkg.RosPack().get_path("endurance_sonde"), "..", "..", "rviz",
+                            "profiling.rviz")
+        with open(path) as f:
+            displays = yaml.safe_load(f)["Visualization Manager"]["Displays"]
+        topics = {}
+        frames = []
+        for d in displays:
+            for key in ("Marker Topic", "Topic", "Image Topic"):
+                if key in d:
+                    topics[d["Class"]] = d[key]
+            if d["Class"] == "rviz/TF":
+                frames = [name for name, v in d["Frames"].items()
+                          if isinstance(v, dict) and v.get("Value")]
+        self.assertIn("profile/markers", [d.get("Marker Topic") for d in displays])
+        self.assertEqual(topics["rviz/Range"], "sonde/altimeter")
+        self.assertEqual(topics["rviz/Image"], "sonde/camera/image_raw")
+        with self.rec.lock:
+            self.assertIsNotNone(self.rec.markers)
+            self.assertGreater(len(self.rec.altimeter), 0)
+            self.assertGreater(len(self.rec.images), 0)
+            self.assertEqual({m.ns for m in self.rec.markers.markers},
+                             {"sonde_cable", "sonde_body"})
+        for frame in ("sonde_link", "sonde_altimeter_link"):
+            self.assertIn(frame, frames)
+            self.tf_buffer.lookup_transform("spooler_link", frame, rospy.Time(0),
+                                            rospy.Duration(2.0))
+
 
 if __name__ == "__main__":
     import rostest
