@@ -22,7 +22,7 @@ find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+  LIBRARIES ${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
   CATKIN_DEPENDS camera_info_manager cv_bridge diagnostic_updater endurance_msgs geometry_msgs
     image_transport nodelet pluginlib rosbag roscpp sensor_msgs
   DEPENDS Boost
@@ -53,6 +53,12 @@ add_library(${PROJECT_NAME}_core
 )
 target_link_libraries(${PROJECT_NAME}_core ${Boost_LIBRARIES})
 
+# Decoded records -> ROS messages (no node): used by the nodelets and by node-free consumers.
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
+
 # Thin ROS wrappers: one nodelet per device over the core.
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/ahrs_nodelet.cpp
@@ -67,7 +73,8 @@ add_library(${PROJECT_NAME}_nodelets
 )
 target_include_directories(${PROJECT_NAME}_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
   ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES}
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PROJECT_NAME}_core
+  ${catkin_LIBRARIES}
   ${OpenCV_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
@@ -82,7 +89,7 @@ if(benchmark_FOUND)
   install(TARGETS bench_parsers RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -110,6 +117,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_protocols PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   target_link_libraries(test_protocols ${PROJECT_NAME}_core yaml-cpp)
+
+  catkin_add_gtest(test_conversions test/test_main.cpp test/test_conversions.cpp)
+  target_compile_definitions(test_conversions PRIVATE
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  target_include_directories(test_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_conversions ${PROJECT_NAME}_conversions)
 
   catkin_add_gtest(test_clock_mapper test/test_main.cpp test/test_clock_mapper.cpp)
   target_link_libraries(test_clock_mapper ${PROJECT_NAME}_core)

@@ -3,6 +3,7 @@
 #include <sensor_msgs/Imu.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "endurance_driver/conversions.h"
 #include "endurance_driver/nodelets/driver_nodelet.h"
 #include "endurance_driver/protocol/mip.h"
 
@@ -36,44 +37,11 @@ class AhrsNodelet : public DriverNodelet {
       if (!s.has_gyro && !s.has_accel && !s.has_quaternion) {
         continue;
       }
-      sensor_msgs::Imu msg;
+      sensor_msgs::Imu msg =
+          conversions::toImu(s, frame_id_, {orientation_var_, gyro_var_, accel_var_});
       // The MIP internal timestamp counts from power-up; with ~use_instrument_time it is mapped
       // onto the host clock (a tick-counter wrap restarts the mapping).
       msg.header.stamp = validityStamp(s.has_internal_time, s.internal_time, arrival);
-      msg.header.frame_id = frame_id_;
-      const protocol::mip::Rep145 r = protocol::mip::toRep145(s);
-      if (s.has_quaternion) {
-        const auto& q = r.q_enu_flu;
-        msg.orientation.w = q[0];
-        msg.orientation.x = q[1];
-        msg.orientation.y = q[2];
-        msg.orientation.z = q[3];
-        for (int i : {0, 4, 8}) {
-          msg.orientation_covariance[i] = orientation_var_;
-        }
-      } else {
-        msg.orientation_covariance[0] = -1.0;
-      }
-      if (s.has_gyro) {
-        msg.angular_velocity.x = r.gyro[0];
-        msg.angular_velocity.y = r.gyro[1];
-        msg.angular_velocity.z = r.gyro[2];
-        for (int i : {0, 4, 8}) {
-          msg.angular_velocity_covariance[i] = gyro_var_;
-        }
-      } else {
-        msg.angular_velocity_covariance[0] = -1.0;
-      }
-      if (s.has_accel) {
-        msg.linear_acceleration.x = r.accel[0];
-        msg.linear_acceleration.y = r.accel[1];
-        msg.linear_acceleration.z = r.accel[2];
-        for (int i : {0, 4, 8}) {
-          msg.linear_acceleration_covariance[i] = accel_var_;
-        }
-      } else {
-        msg.linear_acceleration_covariance[0] = -1.0;
-      }
       pub_.publish(msg);
       frameDecoded(arrival);
     }

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include "endurance_driver/conversions.h"
 #include "endurance_driver/nodelets/driver_nodelet.h"
 #include "endurance_driver/protocol/paroscientific.h"
 
@@ -55,11 +56,8 @@ class DepthNodelet : public DriverNodelet {
     std::vector<protocol::paro::PressureSample> out;
     parser_->feed(data, n, out);
     for (const auto& s : out) {
-      sensor_msgs::FluidPressure p;
+      sensor_msgs::FluidPressure p = conversions::toFluidPressure(s, frame_id_, pressure_var_);
       p.header.stamp = validityStamp(false, 0.0, arrival);
-      p.header.frame_id = frame_id_;
-      p.fluid_pressure = s.pressure;
-      p.variance = pressure_var_;
       pressure_pub_.publish(p);
       geometry_msgs::PoseWithCovarianceStamped d;
       d.header.stamp = p.header.stamp;

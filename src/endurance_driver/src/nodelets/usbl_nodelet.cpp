@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "endurance_driver/conversions.h"
 #include "endurance_driver/nodelets/driver_nodelet.h"
 #include "endurance_driver/protocol/psimssb.h"
 
@@ -41,8 +42,9 @@ class UsblNodelet : public DriverNodelet {
 
  private:
   void publish(const protocol::psimssb::UsblFix& f, const ros::Time& arrival) {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    endurance_msgs::UsblFix msg;
+    bool unsupported_frame = false;
+    endurance_msgs::UsblFix msg =
+        conversions::toUsblFix(f, frame_id_, {sigma_a_, sigma_b_, sigma_z_}, &unsupported_frame);
     bool has_time = false;
     double t = 0.0;
     if (f.has_time) {
@@ -51,32 +53,12 @@ class UsblNodelet : public DriverNodelet {
       msg.instrument_time = has_time ? ros::Time(t) : ros::Time();
     }
     msg.header.stamp = validityStamp(has_time, t, arrival);
-    msg.header.frame_id = frame_id_;
     msg.arrival_time = arrival;
-    msg.transponder_id = f.transponder;
-    msg.status =
-        f.status_ok ? endurance_msgs::UsblFix::STATUS_OK : endurance_msgs::UsblFix::STATUS_INVALID;
-    msg.error_code = f.error_code;
-    msg.orientation = f.orientation == 'H'   ? endurance_msgs::UsblFix::ORIENTATION_HEADING_UP
-                      : f.orientation == 'N' ? endurance_msgs::UsblFix::ORIENTATION_NORTH_UP
-                                             : endurance_msgs::UsblFix::ORIENTATION_EAST_UP;
-    msg.filter = std::string(1, f.filter);
-    msg.expected_accuracy = f.expected_accuracy;
-    msg.position_covariance.fill(0.0);
-    if (f.coord_system == 'C' && f.orientation == 'H') {
-      f.toFlu(&msg.position.x, &msg.position.y, &msg.position.z);
-      msg.range = std::sqrt(f.x * f.x + f.y * f.y + f.depth * f.depth);
-      const double sh = sigma_a_ + sigma_b_ * msg.range;
-      msg.position_covariance[0] = msg.position_covariance[4] = sh * sh;
-      msg.position_covariance[8] = sigma_z_ * sigma_z_;
-    } else {
+    if (unsupported_frame) {
       NODELET_WARN_ONCE(
           "%s: $PSIMSSB in coordinate system %c / orientation %c is not "
           "converted to %s; configure Cartesian heading-up output",
           device_name_.c_str(), f.coord_system, f.orientation, frame_id_.c_str());
-      msg.position.x = msg.position.y = msg.position.z = kNaN;
-      msg.range = kNaN;
-      msg.position_covariance[0] = -1.0;
     }
     pub_.publish(msg);
   }
