@@ -29,7 +29,7 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_emulators
   CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
                  tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV
@@ -62,6 +62,7 @@ add_dependencies(lake_sim ${catkin_EXPORTED_TARGETS})
 add_library(${PROJECT_NAME}_emulators
   src/emulators/device_models.cpp
   src/emulators/socket_server.cpp
+  src/emulators/specific_force.cpp
 )
 if(TARGET endurance_driver_core)
   set(ENDURANCE_DRIVER_CORE endurance_driver_core)

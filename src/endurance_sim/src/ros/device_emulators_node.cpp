@@ -19,6 +19,7 @@
 #include "endurance_sim/config_error.h"
 #include "endurance_sim/emulators/device_models.h"
 #include "endurance_sim/emulators/socket_server.h"
+#include "endurance_sim/emulators/specific_force.h"
 #include "endurance_sim/vehicle_model.h"
 
 namespace endurance_sim {
@@ -218,27 +219,9 @@ class DeviceEmulatorsRos {
       ahrs_server_->send(ahrs_->encode(ahrsTruth(e.current_expected.toSec())));
     }
   }
-  // The accelerometers report the mean specific force over their sample interval (as the
-  // instrument's delta-velocity does): the change of the world-frame velocity since the previous
-  // sample, so the integral of what they report equals the true change of velocity whatever the
-  // sim's real-time factor and however the ground-truth messages fall between the samples.
-  Truth ahrsTruth(double time) {
-    Truth t = truth_;
-    t.time = time;
-    const Eigen::Vector3d v_world = truth_.state.orientation * truth_.state.linear_velocity;
-    if (ahrs_have_previous_ && t.time > ahrs_previous_time_) {
-      const Eigen::Vector3d a_world =
-          (v_world - ahrs_previous_velocity_) / (t.time - ahrs_previous_time_);
-      t.specific_force = truth_.state.orientation.inverse() *
-                         (a_world + Eigen::Vector3d(0.0, 0.0, world_->gravity()));
-    }
-    if (!ahrs_have_previous_ || t.time > ahrs_previous_time_) {
-      ahrs_previous_time_ = t.time;
-      ahrs_previous_velocity_ = v_world;
-      ahrs_have_previous_ = true;
-    }
-    return t;
-  }
+  // The accelerometers report the mean specific force over their sample interval
+  // (IntervalSpecificForce), so what they report integrates to the true change of velocity.
+  Truth ahrsTruth(double time) { return ahrs_force_.sample(truth_, time, world_->gravity()); }
   void sendDvl(const ros::TimerEvent& e) {
     if (have_truth_ && !disconnected()) {
       Truth t = truth_;
@@ -359,9 +342,7 @@ class DeviceEmulatorsRos {
   ros::Time reconnect_time_;
   Truth truth_;
   bool have_truth_ = false;
-  bool ahrs_have_previous_ = false;
-  double ahrs_previous_time_ = 0.0;                                   // [s] sim time
-  Eigen::Vector3d ahrs_previous_velocity_ = Eigen::Vector3d::Zero();  // [m/s] map
+  IntervalSpecificForce ahrs_force_;
   std::unique_ptr<AhrsModel> ahrs_;
   std::unique_ptr<DvlModel> dvl_;
   std::unique_ptr<UsblModel> usbl_;
