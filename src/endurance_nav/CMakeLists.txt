@@ -29,7 +29,7 @@ find_package(benchmark QUIET)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${ROS_DEPS}
   DEPENDS EIGEN3
 )

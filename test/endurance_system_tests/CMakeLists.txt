@@ -1,10 +1,47 @@
 cmake_minimum_required(VERSION 3.10)
 project(endurance_system_tests)
 
-find_package(catkin REQUIRED)
-catkin_package()
+add_compile_options(-std=c++17 -Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS endurance_driver endurance_mission endurance_msgs
+  endurance_nav endurance_sim roscpp sensor_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_harness
+  CATKIN_DEPENDS endurance_driver endurance_mission endurance_msgs endurance_nav endurance_sim
+    roscpp sensor_msgs
+  DEPENDS EIGEN3
+)
+
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+
+# Whole missions in one process: simulator, emulators' protocol bytes, drivers' parsers and
+# conversions, navigation filter, guidance and controller in lock step (no sockets or topics).
+add_library(${PROJECT_NAME}_harness src/mission_harness.cpp)
+target_link_libraries(${PROJECT_NAME}_harness ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_harness ${catkin_EXPORTED_TARGETS})
+
+# Navigation over randomized kilometre-long missions (`make bench`).
+add_executable(bench_nav_missions bench/bench_nav_missions.cpp)
+target_compile_definitions(bench_nav_missions PRIVATE
+  CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+target_link_libraries(bench_nav_missions ${PROJECT_NAME}_harness pthread)
+
+install(TARGETS bench_nav_missions ${PROJECT_NAME}_harness
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # A few short missions through the harness (the bench runs the long randomized ones).
+  catkin_add_gtest(test_mission_harness test/test_main.cpp test/test_mission_harness.cpp)
+  target_compile_definitions(test_mission_harness PRIVATE
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_link_libraries(test_mission_harness ${PROJECT_NAME}_harness)
+
   find_package(rostest REQUIRED)
   # Every launch file of the repository's launch/ directory is parse-checked by launch_files.test
   # (roslaunch_add_file_check needs its files inside a package directory); the packages check

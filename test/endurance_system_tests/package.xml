@@ -8,15 +8,20 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>eigen</build_depend>
+  <depend>endurance_driver</depend>
+  <depend>endurance_mission</depend>
+  <depend>endurance_msgs</depend>
+  <depend>endurance_nav</depend>
+  <depend>endurance_sim</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rospy</test_depend>
-  <test_depend>rosunit</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
-  <test_depend>endurance_msgs</test_depend>
-  <test_depend>endurance_sim</test_depend>
-  <test_depend>endurance_mission</test_depend>
   <test_depend>robot_state_publisher</test_depend>
   <test_depend>nodelet</test_depend>
   <test_depend>rviz</test_depend>

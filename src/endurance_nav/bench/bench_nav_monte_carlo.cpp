@@ -4,20 +4,22 @@
 // plus the error models of the seed: DVL 0.3 % scale factor and white noise, AHRS heading bias,
 // walk and noise, accelerometer bias, USBL 0.9 m + 0.019 x range per axis with latency, multipath
 // mirror images near the glacier face and constant offsets in the shallow margins). It is NOT the
-// system-level acceptance run: that one drives the same missions through endurance_sim, the
-// device emulators and the drivers. Geometry here is a simplified West-Lake-Bonney: transponder
-// near the hole at 8 m, glacier face as a north-south line 700 m west of the hole (so 1.8 km
-// missions can run along it), margins beyond |y| = 600 m.
+// system-level acceptance run: that one (endurance_system_tests/bench_nav_missions) drives
+// missions through endurance_sim's dynamics, the device emulators and the drivers' parsers and
+// prints the names; these core figures carry the prefix nav_core_. Geometry here is a
+// simplified West-Lake-Bonney: transponder near the hole at 8 m, glacier face as a north-south line
+// 700 m west of the hole (so 1.8 km missions can run along it), margins beyond |y| = 600 m.
 //
 // Prints:
-//   BENCH nav_dr_cep50_pct_distance <v> %      median DR return-to-hole error / distance,
+//   BENCH nav_core_dr_cep50_pct_distance <v> %      median DR return-to-hole error / distance,
 //                                               20 seeds of 1-2.5 km out-and-back/lawnmower
-//   BENCH nav_aided_return_cep50_m <v> m        median aided return error, 20 seeds of 1.8 km
-//   BENCH nav_aided_return_p95_m <v> m          95th percentile of the same
-//   BENCH nav_glacier_aided_minus_dr_m <v> m    worst (max over 20 seeds) aided minus DR return
+//   BENCH nav_core_aided_return_cep50_m <v> m        median aided return error, 20 seeds of 1.8 km
+//   BENCH nav_core_aided_return_p95_m <v> m          95th percentile of the same
+//   BENCH nav_core_glacier_aided_minus_dr_m <v> m    worst (max over 20 seeds) aided minus DR
+//   return
 //                                               error on 1.8 km missions along the glacier face
-//   BENCH nav_glacier_aided_minus_dr_mean_m, nav_glacier_aided_minus_dr_nomask_m: the mean, and
-//   the worst case with the geometry mask switched off (bias detector and gate alone).
+//   BENCH nav_core_glacier_aided_minus_dr_mean_m, nav_core_glacier_aided_minus_dr_nomask_m: the
+//   mean, and the worst case with the geometry mask switched off (bias detector and gate alone).
 #include "endurance_nav/nav_filter.h"
 #include "endurance_nav/synthetic_mission.h"
 
@@ -245,14 +247,14 @@ int main() {
         o.status[1].fixes_rejected_bias);
   }
 
-  std::printf("BENCH nav_dr_cep50_pct_distance %.4f %%\n", percentile(dr_pct, 0.5));
-  std::printf("BENCH nav_aided_return_cep50_m %.3f m\n", percentile(aided, 0.5));
-  std::printf("BENCH nav_aided_return_p95_m %.3f m\n", percentile(aided, 0.95));
-  std::printf("BENCH nav_glacier_aided_minus_dr_m %.3f m\n",
+  std::printf("BENCH nav_core_dr_cep50_pct_distance %.4f %%\n", percentile(dr_pct, 0.5));
+  std::printf("BENCH nav_core_aided_return_cep50_m %.3f m\n", percentile(aided, 0.5));
+  std::printf("BENCH nav_core_aided_return_p95_m %.3f m\n", percentile(aided, 0.95));
+  std::printf("BENCH nav_core_glacier_aided_minus_dr_m %.3f m\n",
               *std::max_element(diff.begin(), diff.end()));
-  std::printf("BENCH nav_glacier_aided_minus_dr_mean_m %.3f m\n",
+  std::printf("BENCH nav_core_glacier_aided_minus_dr_mean_m %.3f m\n",
               std::accumulate(diff.begin(), diff.end(), 0.0) / static_cast<double>(diff.size()));
-  std::printf("BENCH nav_glacier_aided_minus_dr_nomask_m %.3f m\n",
+  std::printf("BENCH nav_core_glacier_aided_minus_dr_nomask_m %.3f m\n",
               *std::max_element(diff_nomask.begin(), diff_nomask.end()));
   return 0;
 }

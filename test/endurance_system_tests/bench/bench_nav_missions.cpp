@@ -1,0 +1,152 @@
+// Navigation over randomized simulated missions, end to end in one process (MissionHarness:
+// dynamics, the emulators' protocol bytes, the drivers' parsers, the filter, guidance, control),
+// the acceptance of the navigation issue. Prints:
+//   BENCH nav_dr_cep50_pct_distance <v> %    median DR-only return-to-hole error / distance,
+//                                            20 out-and-backs of 1-2.5 km, random bearings
+//   BENCH nav_aided_return_cep50_m <v> m     median aided return error, 20 missions of 1.8 km
+//   BENCH nav_aided_return_p95_m <v> m       95th percentile of the same
+//   BENCH nav_glacier_aided_minus_dr_m <v> m worst (aided - DR) return error over 6 missions
+//                                            to within 60 m of the glacier face (multipath)
+//   BENCH nav_missions_sim_hours <v> h       simulated time behind these figures
+// Usage: bench_nav_missions [--missions N] [--threads T]   (defaults 20 and 2)
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "endurance_system_tests/mission_harness.h"
+
+using endurance_system_tests::MissionHarness;
+using endurance_system_tests::MissionResult;
+using endurance_system_tests::MissionSpec;
+
+namespace {
+
+struct Job {
+  std::string kind;  // dr, aided, glacier
+  MissionSpec spec;
+  MissionResult result;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double idx = p * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(idx));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (idx - static_cast<double>(lo));
+}
+
+// An out-and-back of `range` [m] from the hole on a random bearing that keeps 8 m of water and
+// 150 m from the glacier face all the way (the margins' and the face's multipath stay out).
+bool randomOutAndBack(const MissionHarness& h, double range, std::mt19937& rng, MissionSpec* spec) {
+  std::uniform_real_distribution<double> bearing(-M_PI, M_PI);
+  for (int attempt = 0; attempt < 500; ++attempt) {
+    const double b = bearing(rng);
+    const Eigen::Vector2d far(range * std::cos(b), range * std::sin(b));
+    if (h.legInWater({0.0, 0.0}, far, 8.0, 150.0)) {
+      spec->plan = endurance_mission::outAndBack(range, b, 5.0, 0.5);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int missions = 20, threads = 2;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--missions") && i + 1 < argc) {
+      missions = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: bench_nav_missions [--missions N] [--threads T]\n");
+      return 2;
+    }
+  }
+  if (missions < 1 || missions > 1000 || threads < 1 || threads > 64) {
+    std::fprintf(stderr,
+                 "bench_nav_missions: --missions must be in [1, 1000], --threads [1, 64]\n");
+    return 2;
+  }
+  try {
+    const MissionHarness harness(CONFIG_DIR);
+    std::mt19937 rng(20261212);
+    std::vector<Job> jobs;
+    std::uniform_real_distribution<double> dr_range(500.0, 1250.0);  // 1-2.5 km missions
+    for (int i = 0; i < missions; ++i) {
+      Job j{"dr", {}, {}};
+      j.spec.seed = 1000 + i;
+      if (randomOutAndBack(harness, dr_range(rng), rng, &j.spec)) jobs.push_back(j);
+      Job a{"aided", {}, {}};
+      a.spec.seed = 2000 + i;
+      if (randomOutAndBack(harness, 900.0, rng, &a.spec)) jobs.push_back(a);
+    }
+    // Along the glacier face: west from the hole to 60 m off the face, then back.
+    const int glacier_missions = std::max(1, missions * 3 / 10);
+    for (int i = 0; i < glacier_missions; ++i) {
+      Job g{"glacier", {}, {}};
+      g.spec.seed = 3000 + i;
+      const double y = -300.0 + 600.0 * (i + 0.5) / glacier_missions;  // spread along the face
+      Eigen::Vector2d far(0.0, y);
+      for (double x = 0.0; x > -1400.0; x -= 5.0) {
+        if (harness.world().glacierSignedDistance(x, y) < 60.0) break;
+        far.x() = x;
+      }
+      g.spec.plan = {{far.x(), far.y(), 5.0, 0.5}, {0.0, 0.0, 5.0, 0.5}};
+      jobs.push_back(g);
+    }
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) {
+      pool.emplace_back([&]() {
+        for (std::size_t k = next++; k < jobs.size(); k = next++) {
+          jobs[k].result = harness.run(jobs[k].spec);
+        }
+      });
+    }
+    for (auto& t : pool) t.join();
+
+    std::vector<double> dr_pct, aided_err;
+    double glacier_worst = -1e9, sim_seconds = 0.0;
+    unsigned incomplete = 0;
+    for (const Job& j : jobs) {
+      const MissionResult& r = j.result;
+      sim_seconds += r.duration;
+      if (!r.completed) {
+        ++incomplete;
+        continue;
+      }
+      if (j.kind == "dr") dr_pct.push_back(100.0 * r.return_error_dr / r.distance);
+      if (j.kind == "aided") aided_err.push_back(r.return_error_aided);
+      if (j.kind == "glacier") {
+        glacier_worst = std::max(glacier_worst, r.return_error_aided - r.return_error_dr);
+      }
+      std::fprintf(stderr,
+                   "%-7s seed %u: %.0f m in %.0f s, return error aided %.2f m, DR %.2f m, max "
+                   "aided %.2f m, fixes %u/%u\n",
+                   j.kind.c_str(), j.spec.seed, r.distance, r.duration, r.return_error_aided,
+                   r.return_error_dr, r.max_error_aided, r.fixes_accepted, r.fixes_rejected);
+    }
+    if (incomplete > 0) {
+      std::fprintf(stderr, "bench_nav_missions: %u missions did not complete\n", incomplete);
+    }
+    std::printf("BENCH nav_dr_cep50_pct_distance %.4f %%\n", percentile(dr_pct, 0.5));
+    std::printf("BENCH nav_aided_return_cep50_m %.3f m\n", percentile(aided_err, 0.5));
+    std::printf("BENCH nav_aided_return_p95_m %.3f m\n", percentile(aided_err, 0.95));
+    std::printf("BENCH nav_glacier_aided_minus_dr_m %.3f m\n", glacier_worst);
+    std::printf("BENCH nav_missions_sim_hours %.1f h\n", sim_seconds / 3600.0);
+    return incomplete > 0 ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_nav_missions: %s\n", e.what());
+    return 1;
+  }
+}

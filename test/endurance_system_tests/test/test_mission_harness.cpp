@@ -1,0 +1,73 @@
+// Short missions through the in-process harness (simulator dynamics, the emulators' protocol
+// bytes, the drivers' parsers and conversions, the navigation filter, guidance and control).
+// The bench (bench_nav_missions) runs the randomized kilometre-long ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "endurance_system_tests/mission_harness.h"
+
+namespace endurance_system_tests {
+namespace {
+
+const MissionHarness& harness() {
+  static const MissionHarness h(CONFIG_DIR);
+  return h;
+}
+
+TEST(MissionHarness, OutAndBackReturnsToTheHole) {
+  MissionSpec spec;
+  spec.plan = endurance_mission::outAndBack(150.0, 0.0, 5.0, 0.5);
+  spec.seed = 11;
+  const MissionResult r = harness().run(spec);
+  ASSERT_TRUE(r.completed) << "after " << r.duration << " s";
+  // Every instrument's bytes were parsed, none rejected (the emulators write valid frames).
+  EXPECT_GT(r.imu_frames, 50000u);
+  EXPECT_GT(r.dvl_frames, 2500u);
+  EXPECT_GT(r.depth_frames, 5000u);
+  EXPECT_GT(r.usbl_frames, 80u);
+  EXPECT_EQ(r.parse_errors, 0u);
+  // From 5 m east of the hole out to 150 m east and back to the hole: ~295 m of path.
+  EXPECT_NEAR(r.distance, 295.0, 20.0);
+  EXPECT_GT(r.fixes_accepted, 50u);
+  // Stated tolerances: aided within 1.5 m of the truth at the hole, DR within 1 % of distance,
+  // the vehicle itself within the hole's acceptance radius plus the aided error.
+  EXPECT_LT(r.return_error_aided, 1.5);
+  EXPECT_LT(r.return_error_dr, 0.01 * r.distance);
+  EXPECT_LT(r.final_hole_distance, 2.0 + r.return_error_aided + 1.0);
+  EXPECT_EQ(r.bottom_contacts, 0u);
+  EXPECT_EQ(r.wall_contacts, 0u);
+}
+
+TEST(MissionHarness, SameSeedSameMission) {
+  MissionSpec spec;
+  spec.plan = endurance_mission::outAndBack(40.0, M_PI / 2.0, 5.0, 0.5);
+  spec.seed = 3;
+  const MissionResult a = harness().run(spec);
+  const MissionResult b = harness().run(spec);
+  ASSERT_TRUE(a.completed);
+  EXPECT_DOUBLE_EQ(a.return_error_aided, b.return_error_aided);
+  EXPECT_DOUBLE_EQ(a.distance, b.distance);
+  spec.seed = 4;
+  const MissionResult c = harness().run(spec);
+  EXPECT_NE(a.return_error_aided, c.return_error_aided);
+}
+
+TEST(MissionHarness, LegsAreCheckedAgainstTheLake) {
+  // From the hole towards the glacier face (x ~ -1240 m): the last stretch is within 100 m.
+  EXPECT_TRUE(harness().legInWater({0.0, 0.0}, {-200.0, 0.0}, 5.0, 100.0));
+  EXPECT_FALSE(harness().legInWater({0.0, 0.0}, {-1200.0, 0.0}, 5.0, 100.0));
+  EXPECT_FALSE(harness().legInWater({0.0, 0.0}, {0.0, 5000.0}, 5.0, 0.0));  // off the grid
+}
+
+TEST(MissionHarness, BadConfigDirectoryNamesTheFile) {
+  try {
+    MissionHarness bad("/nonexistent/config");
+    FAIL() << "loaded a missing configuration";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/config"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace endurance_system_tests
