@@ -6,6 +6,7 @@
 spooler_frame: spooler_link      # cable exit on the vehicle (from the URDF)
 sonde_frame: sonde_link          # published by the profiler, hanging under spooler_frame
 altimeter_frame: sonde_altimeter_link  # under sonde_frame at -altimeter_offset, x axis down
+camera_frame: sonde_camera_optical_frame  # bottom camera, beside the altimeter, z axis down
 map_frame: map                   # frame of the binned profile's cast position
 
 control_rate: 20.0               # [Hz] winch command rate

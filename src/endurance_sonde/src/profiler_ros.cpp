@@ -110,6 +110,7 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
   pnh.param("spooler_frame", spooler_frame_, spooler_frame_);
   pnh.param("sonde_frame", sonde_frame_, sonde_frame_);
   pnh.param("altimeter_frame", altimeter_frame_, altimeter_frame_);
+  pnh.param("camera_frame", camera_frame_, camera_frame_);
   pnh.param("map_frame", map_frame_, map_frame_);
   d("control_rate", &control_rate_);
   d("spooler_timeout", &spooler_timeout_);
@@ -202,10 +203,11 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
     }
   }
   for (const std::string* frame :
-       {&spooler_frame_, &sonde_frame_, &altimeter_frame_, &map_frame_}) {
+       {&spooler_frame_, &sonde_frame_, &altimeter_frame_, &camera_frame_, &map_frame_}) {
     if (frame->empty() || frame->front() == '/') {
       *error =
-          "frame parameters (spooler_frame, sonde_frame, altimeter_frame, map_frame) must be "
+          "frame parameters (spooler_frame, sonde_frame, altimeter_frame, camera_frame, "
+          "map_frame) must be "
           "non-empty and "
           "without a leading '/', got '" +
           *frame + "'";
@@ -391,7 +393,13 @@ void ProfilerRos::publishGeometry(const ros::Time& now) {
   alt.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
   alt.transform.rotation.y = std::sqrt(0.5);  // +90 deg about y: x -> -z
   alt.transform.rotation.w = std::sqrt(0.5);
-  tf_.sendTransform({tf, alt});
+  // The bottom camera beside the altimeter face, optical axis (z) down, image x forward.
+  geometry_msgs::TransformStamped cam;
+  cam.header = alt.header;
+  cam.child_frame_id = camera_frame_;
+  cam.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
+  cam.transform.rotation.x = 1.0;  // 180 deg about x: z -> -z, y -> -y
+  tf_.sendTransform({tf, alt, cam});
 
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker cable;

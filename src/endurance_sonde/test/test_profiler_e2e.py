@@ -307,6 +307,14 @@ class TestProfilerEndToEnd(unittest.TestCase):
             self.assertIn(frame, frames)
             self.tf_buffer.lookup_transform("spooler_link", frame, rospy.Time(0),
                                             rospy.Duration(2.0))
+        # The bottom camera's images are in a frame of the tf tree, looking down.
+        with self.rec.lock:
+            camera_frame = self.rec.images[-1].header.frame_id
+        t = self.tf_buffer.lookup_transform("sonde_link", camera_frame, rospy.Time(0),
+                                            rospy.Duration(2.0))
+        q = t.transform.rotation
+        optical_z_up = 1.0 - 2.0 * (q.x * q.x + q.y * q.y)  # z of the optical axis in sonde_link
+        self.assertAlmostEqual(optical_z_up, -1.0, places=6)
 
 
 if __name__ == "__main__":

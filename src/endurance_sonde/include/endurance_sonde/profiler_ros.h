@@ -71,6 +71,7 @@ class ProfilerRos {
   std::string spooler_frame_ = "spooler_link";
   std::string sonde_frame_ = "sonde_link";
   std::string altimeter_frame_ = "sonde_altimeter_link";
+  std::string camera_frame_ = "sonde_camera_optical_frame";
   std::string map_frame_ = "map";
   double control_rate_ = 20.0;                   // [Hz]
   double spooler_timeout_ = 0.5;                 // [s]
