@@ -1,7 +1,9 @@
 // bottom_camera: the sonde's simulated bottom camera. On each picture trigger of the profiler
 // (sonde/image_trigger) it renders the lake floor under the sonde's true position
 // (sim/sonde_truth, from device_emulators), lit when the profiler's LED (sonde/led) is on, and
-// publishes sonde/camera/image_raw (mono8) + sonde/camera/camera_info stamped with the trigger.
+// publishes sonde/camera/image_raw (mono8) + sonde/camera/camera_info stamped with the trigger,
+// in the profiler's sonde_camera_optical_frame (z down, image x along the vehicle's heading from
+// sim/ground_truth).
 // There is no camera protocol to emulate here: a triggered still camera, as on the sonde.
 //
 // Parameters (private): world_file (required), frame_id ("sonde_camera_optical_frame"),
@@ -9,6 +11,7 @@
 //   width, height [px], horizontal_fov [rad], led_gain, led_beam_exponent, attenuation [1/m],
 //   ambient, noise [counts], texture_scale [m] (see BottomCameraSpec), seed.
 #include <geometry_msgs/PointStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -70,6 +73,8 @@ class BottomCameraNode {
     image_pub_ = nh_.advertise<sensor_msgs::Image>("sonde/camera/image_raw", 5);
     info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("sonde/camera/camera_info", 5);
     truth_sub_ = nh_.subscribe("sim/sonde_truth", 5, &BottomCameraNode::onTruth, this);
+    // The sonde hangs aligned with the vehicle: the image's x axis is the vehicle's heading.
+    vehicle_sub_ = nh_.subscribe("sim/ground_truth", 1, &BottomCameraNode::onVehicle, this);
     led_sub_ = nh_.subscribe("sonde/led", 5, &BottomCameraNode::onLed, this);
     trigger_sub_ = nh_.subscribe("sonde/image_trigger", 20, &BottomCameraNode::onTrigger, this);
     ROS_INFO("bottom_camera: %dx%d, %.2f rad wide, on sonde/image_trigger", spec.width, spec.height,
@@ -83,6 +88,11 @@ class BottomCameraNode {
     have_truth_ = true;
   }
 
+  void onVehicle(const nav_msgs::Odometry::ConstPtr& msg) {
+    const auto& q = msg->pose.pose.orientation;
+    yaw_ = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  }
+
   void onLed(const std_msgs::Bool::ConstPtr& msg) { led_on_ = msg->data; }
 
   void onTrigger(const std_msgs::Header::ConstPtr& trigger) {
@@ -91,7 +101,7 @@ class BottomCameraNode {
       return;
     }
     const Eigen::Vector3d lens = port_ - Eigen::Vector3d(0.0, 0.0, camera_offset_);
-    const cv::Mat frame = renderer_->render(lens, 0.0, led_on_);
+    const cv::Mat frame = renderer_->render(lens, yaw_, led_on_);
     sensor_msgs::Image image;
     image.header.stamp = trigger->stamp;
     image.header.frame_id = frame_id_;
@@ -122,6 +132,7 @@ class BottomCameraNode {
   ros::Publisher image_pub_;
   ros::Publisher info_pub_;
   ros::Subscriber truth_sub_;
+  ros::Subscriber vehicle_sub_;
   ros::Subscriber led_sub_;
   ros::Subscriber trigger_sub_;
   std::string frame_id_;
@@ -129,6 +140,7 @@ class BottomCameraNode {
   Eigen::Vector3d port_ = Eigen::Vector3d::Zero();
   bool have_truth_ = false;
   bool led_on_ = false;
+  double yaw_ = 0.0;  // [rad] ENU heading of the vehicle
 };
 
 }  // namespace
