@@ -133,7 +133,7 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
   const double control_dt = 0.05;  // [s] the controller nodelet's 20 Hz
 
   double next_ahrs = 0.0, next_dvl = 0.0, next_depth = 0.0, next_usbl = 0.0, next_control = 0.0;
-  double done_time = -1.0;
+  double done_time = -1.0, next_trace = 0.0;
   Eigen::Vector2d last_xy = sim.state().position.head<2>();
   bool nav_started = false;
 
@@ -225,6 +225,12 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
         sim.setThrustCommand(std::vector<double>(u.data(), u.data() + u.size()));
         const Eigen::Vector2d err = s.position.head<2>() - sim.state().position.head<2>();
         result.max_error_aided = std::max(result.max_error_aided, err.norm());
+        if (t + 1e-9 >= next_trace) {
+          next_trace += 10.0;
+          const Eigen::Vector2d xy = sim.state().position.head<2>();
+          result.trace.push_back(
+              {t, xy.x(), xy.y(), err.norm(), (dr.state().position.head<2>() - xy).norm()});
+        }
         if (follower.done() && done_time < 0.0) {
           done_time = t;
         }

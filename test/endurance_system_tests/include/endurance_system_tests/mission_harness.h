@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ struct MissionResult {
   unsigned imu_frames = 0, dvl_frames = 0, depth_frames = 0, usbl_frames = 0;  // parsed
   unsigned parse_errors = 0;  // checksum failures + resyncs over all parsers (0 expected)
   unsigned bottom_contacts = 0, wall_contacts = 0;
+  // Every 10 s of sim time: time [s], true x, y [m], aided error, DR error [m] (for plots).
+  std::vector<std::array<double, 5>> trace;
 };
 
 class MissionHarness {
