@@ -158,12 +158,29 @@ class UpwardCameraNode {
 
     pnh_.param("camera_frame", camera_frame_, camera_frame_);
     pnh_.param("base_frame", base_frame_, base_frame_);
-    std::vector<double> offset{0.0, 0.0, 0.85};
-    pnh_.param("camera_offset", offset, offset);
-    if (offset.size() != 3 || !Eigen::Vector3d(offset[0], offset[1], offset[2]).allFinite()) {
-      throw std::invalid_argument("~camera_offset must be [x, y, z] in m (base_link)");
+    if (camera_frame_.empty() || base_frame_.empty()) {
+      throw std::invalid_argument("~camera_frame and ~base_frame must be frame names (non-empty)");
     }
-    offset_ = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+    XmlRpc::XmlRpcValue offset;
+    if (pnh_.getParam("camera_offset", offset)) {
+      if (offset.getType() != XmlRpc::XmlRpcValue::TypeArray || offset.size() != 3) {
+        throw std::invalid_argument("~camera_offset must be [x, y, z] in m (base_link)");
+      }
+      for (int i = 0; i < 3; ++i) {
+        XmlRpc::XmlRpcValue& e = offset[i];
+        if (e.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+          offset_[i] = static_cast<double>(e);
+        } else if (e.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+          offset_[i] = static_cast<int>(e);
+        } else {
+          throw std::invalid_argument("~camera_offset[" + std::to_string(i) +
+                                      "] must be a number (m)");
+        }
+      }
+      if (!offset_.allFinite()) {
+        throw std::invalid_argument("~camera_offset must be finite");
+      }
+    }
     double tf_wait = rangedParam(pnh_, "tf_timeout", 3.0, 0.0, 60.0, "s");
     try {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(
