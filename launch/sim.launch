@@ -7,6 +7,8 @@
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="drivers" default="true" doc="emulators + drivers + navigation filter in the loop"/>
+  <arg name="docking" default="true" doc="simulated upward camera, light detector, Dock action server"/>
+  <arg name="rviz_config" default="overview" doc="overview, melt_hole_approach or profiling"/>
   <arg name="world_file" default="$(dirname)/../config/lake/west_lake_bonney.yaml"/>
   <arg name="sim_file" default="$(dirname)/../config/sim.yaml"/>
   <arg name="sensors_file" default="$(dirname)/../config/sim_sensors.yaml"/>
@@ -56,7 +58,28 @@
     <arg name="odom" value="$(eval 'nav/odom' if drivers else 'sim/ground_truth')"/>
   </include>
 
+  <!-- Vision docking (endurance_dock/launch/docking.launch's nodes in this manager): the simulator
+       renders the upward camera on sim time; detector and Dock server as on the vehicle, on the
+       filter's odometry (on ground truth without the drivers). -->
+  <group if="$(arg docking)">
+    <node pkg="endurance_sim" type="upward_camera" name="upward_camera" output="screen">
+      <param name="world_file" value="$(arg world_file)"/>
+      <param name="calibration_file" value="$(dirname)/../config/camera_up.yaml"/>
+      <param name="rate" value="10.0"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="light_detector" output="screen"
+          args="load endurance_dock/LightDetector $(arg manager)">
+      <remap from="image_raw" to="camera_up/image_raw"/>
+      <remap from="camera_info" to="camera_up/camera_info"/>
+      <rosparam command="load" file="$(find endurance_dock)/config/light_detector.yaml"/>
+    </node>
+    <node pkg="endurance_dock" type="dock_server" name="dock_server" output="screen">
+      <rosparam command="load" file="$(find endurance_dock)/config/dock.yaml"/>
+      <remap unless="$(arg drivers)" from="nav/odom" to="sim/ground_truth"/>
+    </node>
+  </group>
+
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">
-    <arg name="config" value="overview"/>
+    <arg name="config" value="$(arg rviz_config)"/>
   </include>
 </launch>
