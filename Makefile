@@ -4,6 +4,7 @@ SHELL := /bin/bash
 ROOT := $(CURDIR)
 JOBS ?= 2
 RVIZ ?= 0
+VIEW ?= overview
 RTF ?= 1.0
 FUZZ_SECONDS ?= 60
 
@@ -22,10 +23,12 @@ build: deps
 test: build
 	@bash scripts/run_tests.sh
 
-# The default simulated mission: the lake and the vehicle under its controller (launch/sim.launch).
+# The default simulated mission (launch/sim.launch): the lake, its instruments, the drivers, the
+# navigation filter, the controller and docking. RVIZ=1 opens rviz on VIEW (overview,
+# melt_hole_approach or profiling); RTF sets the real-time factor.
 run: build
 	@source scripts/env.sh && source devel/setup.bash && \
-	  roslaunch launch/sim.launch rviz:=$(if $(filter 1 true yes,$(RVIZ)),true,false) real_time_factor:=$(RTF)
+	  roslaunch launch/sim.launch rviz:=$(if $(filter 1 true yes,$(RVIZ)),true,false) rviz_config:=$(VIEW) real_time_factor:=$(RTF)
 
 # Benchmarks: every figure on its own line as `BENCH <name> <value> <unit>`. Never part of `make test`.
 bench: build
