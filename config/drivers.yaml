@@ -50,7 +50,7 @@ usbl:                        # $PSIMSSB -> usbl/fix
   vertical_sigma: 10.0       # [m] the vertical is not usable under the ice
 
 altimeter:                   # Tritech PA500 on the sonde -> sonde/altimeter
-  frame_id: sonde_link
+  frame_id: sonde_altimeter_link   # x down along the beam (published by the profiler)
   min_range: 0.1             # [m]
   max_range: 50.0            # [m]
   field_of_view: 0.105       # [rad] 6 deg beam

@@ -63,6 +63,8 @@ altimeter:                     # Tritech PA500 on the sonde, ASCII range lines o
   max_range: 50.0              # [m] PA500 at 500 kHz (datasheet)
   soft_bottom_depth: 30.0      # [m] bottom deeper than this is soft ooze (seed: dropouts over soft bottom)
   soft_bottom_dropout: 0.3     # [-] probability of no echo there
+  offset_below_sonde: 0.3      # [m] transducer face below the sonde's pressure port (the sonde's
+                               # mechanical drawing; = endurance_sonde's altimeter_offset)
 
 sonde:                         # multi-parameter sonde, CSV lines over TCP (driver's default columns)
   port: 5107
@@ -88,5 +90,6 @@ spooler:                       # Copley Accelnet servo drive of the sonde winch,
   max_speed: 0.5               # [m/s] winch motor limit (seed profiler: slow descents, 0.1 m bins)
   idle_current: 0.4            # [A] holding current
   current_per_speed: 3.0       # [A per m/s] load of hauling the sonde
+  unloaded_current: 0.05       # [A] the sonde resting on the floor: no load on the cable
 
 device_disconnect_duration: 3.0  # [s] sim time the emulators refuse connections under fault device_disconnect

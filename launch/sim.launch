@@ -51,6 +51,16 @@
       <arg name="initial_position" value="$(arg initial_position)"/>
       <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
     </include>
+    <!-- Sonde profiler (Profile action server; endurance_sonde/launch/profiler.launch's node in this
+         manager) on the drivers' winch, altimeter and sonde; the sonde's simulated bottom camera
+         renders on the profiler's picture triggers. -->
+    <node pkg="nodelet" type="nodelet" name="profiler" output="screen"
+          args="load endurance_sonde/ProfilerNodelet $(arg manager)">
+      <rosparam command="load" file="$(find endurance_sonde)/config/profiler.yaml"/>
+    </node>
+    <node pkg="endurance_sim" type="bottom_camera" name="bottom_camera" output="screen">
+      <param name="world_file" value="$(arg world_file)"/>
+    </node>
   </group>
 
   <include file="$(dirname)/controller.launch">
