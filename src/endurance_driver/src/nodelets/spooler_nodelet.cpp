@@ -61,7 +61,13 @@ class SpoolerNodelet : public DriverNodelet {
           r.command.reg == copley::kRegLatchedFaults) {
         publishState(arrival);  // last reply of a poll cycle
         frameDecoded(arrival);
+        poll_outstanding_ = false;
       }
+    }
+    // The drive answers in order: after a reply the next pending command is the oldest, and its
+    // reply is due within reply_timeout from now.
+    if (!out.empty()) {
+      oldest_pending_since_ = arrival.toSec();
     }
   }
 
@@ -72,15 +78,24 @@ class SpoolerNodelet : public DriverNodelet {
       cmds.swap(commands_);
     }
     const double t = now.toSec();
-    if (parser_.pending() > 0 && t - last_poll_ > reply_timeout_) {
+    // A reply overdue by reply_timeout since its command went out (or since the drive last
+    // answered) is lost: forget what is pending so the next poll starts clean.
+    if (parser_.pending() > 0 && t - oldest_pending_since_ > reply_timeout_) {
       reply_timeouts_ += parser_.clearPending();
+      poll_outstanding_ = false;
     }
-    if (parser_.pending() == 0 && t - last_poll_ >= poll_period_) {
+    // Polls run at their own rate also while replies to commands are pending (they are answered
+    // in order after them), so a slow command reply never pauses spooler/state.
+    if (!poll_outstanding_ && t - last_poll_ >= poll_period_) {
       last_poll_ = t;
+      poll_outstanding_ = true;
       for (std::uint16_t reg : {copley::kRegMotorPosition, copley::kRegActualCurrent,
                                 copley::kRegEventStatus, copley::kRegLatchedFaults}) {
         cmds.push_back(copley::getCommand(reg, node_));
       }
+    }
+    if (!cmds.empty() && parser_.pending() == 0) {
+      oldest_pending_since_ = t;
     }
     for (const auto& c : cmds) {
       parser_.expect(c);
@@ -213,9 +228,11 @@ class SpoolerNodelet : public DriverNodelet {
   double max_payout_ = 40.0;      // [m]
   double stow_tolerance_ = 0.02;  // [m]
   int node_ = -1;
-  double last_poll_ = 0.0;        // [s]
-  double last_payout_ = 0.0;      // [m]
-  double last_state_time_ = 0.0;  // [s]
+  double last_poll_ = 0.0;             // [s]
+  double oldest_pending_since_ = 0.0;  // [s] when the oldest pending reply became due
+  bool poll_outstanding_ = false;      // a poll cycle's replies are awaited
+  double last_payout_ = 0.0;           // [m]
+  double last_state_time_ = 0.0;       // [s]
   std::uint64_t drive_errors_ = 0;
   std::uint64_t reply_timeouts_ = 0;
 };
