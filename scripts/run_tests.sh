@@ -14,9 +14,14 @@ mkdir -p "$results/catkin_lint"
 python3 scripts/lint_junit.py "$results/catkin_lint/catkin_lint.xml" src/*/
 
 # 2. gtest, rostest and roslaunch file checks registered by the packages. `-k` keeps going past a
-#    test target that fails to build; such a failure is counted as a failed test case below.
-make -C build -k -j"${JOBS:-2}" run_tests > build/run_tests.log 2>&1
+#    test target that fails to build; such a failure is counted as a failed test case below. The
+#    test executables build in parallel; the tests then run one at a time, because the system
+#    tests serve the simulated instruments on fixed 127.0.0.1 ports (as the vehicle's devices are).
+make -C build -k -j"${JOBS:-2}" tests > build/run_tests.log 2>&1
+brc=$?
+make -C build -k -j1 run_tests >> build/run_tests.log 2>&1
 rc=$?
+[ $rc -eq 0 ] && rc=$brc
 if [ $rc -ne 0 ]; then
   echo "run_tests: make run_tests exited $rc (see build/run_tests.log)"
   grep -E "error:|Error [0-9]" build/run_tests.log | head -n 20
