@@ -285,7 +285,9 @@ TEST(Altimeter, RangeToTheBottomAndDropouts) {
   AltimeterModel model(c.altimeter, 2);
   FaultSet faults;
   const Eigen::Vector3d sonde(300.0, -100.0, -20.0);
-  const double expected = sonde.z() - lake()->bottomZ(sonde.x(), sonde.y());
+  // The range is from the transducer face, offset_below_sonde under the sonde's pressure port.
+  const double expected =
+      sonde.z() - c.altimeter.offset_below_sonde - lake()->bottomZ(sonde.x(), sonde.y());
   const double depth = lake()->depthAt(sonde.x(), sonde.y());
   int echoes = 0;
   for (int i = 0; i < 500; ++i) {
