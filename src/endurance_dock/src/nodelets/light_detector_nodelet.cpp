@@ -31,6 +31,7 @@
 #include "endurance_dock/camera_model.h"
 #include "endurance_dock/candidate_extractor.h"
 #include "endurance_dock/light_tracker.h"
+#include "endurance_dock/ros/markers.h"
 
 namespace endurance_dock {
 
@@ -234,16 +235,10 @@ class LightDetectorNodelet : public nodelet::Nodelet {
       return;
     }
     last_frustum_ = image.header.stamp;
-    visualization_msgs::Marker m;
-    m.header = image.header;
-    m.ns = "camera_frustum";
-    m.type = visualization_msgs::Marker::LINE_LIST;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = 0.03;  // [m] line width
-    m.color.r = 0.2f;
-    m.color.g = 1.0f;
-    m.color.b = 1.0f;
-    m.color.a = 0.9f;
+    // Lines 0.03 m wide.
+    visualization_msgs::Marker m =
+        makeMarker(image.header, "camera_frustum", visualization_msgs::Marker::LINE_LIST, 0.03,
+                   0.2f, 1.0f, 1.0f, 0.9f);
     const double z = kFrustumRange;
     const double us[] = {0.0, static_cast<double>(info.width)};
     const double vs[] = {0.0, static_cast<double>(info.height)};

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "endurance_dock/docking_state_machine.h"
+#include "endurance_dock/ros/markers.h"
 
 namespace endurance_dock {
 
@@ -229,20 +230,16 @@ class DockServer {
   void publishMarkers(const std::string& state, const DockInput& in, const Eigen::Vector2d& hole,
                       const ros::Time& now) {
     visualization_msgs::MarkerArray a;
-    visualization_msgs::Marker text;
-    text.header.stamp = now;
-    text.header.frame_id = map_frame_;
-    text.ns = "dock_state";
-    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    std_msgs::Header header;
+    header.stamp = now;
+    header.frame_id = map_frame_;
+    // Letters 0.45 m high.
+    visualization_msgs::Marker text =
+        makeMarker(header, "dock_state", visualization_msgs::Marker::TEXT_VIEW_FACING, 0.45, 1.0f,
+                   0.35f, 1.0f, 1.0f);
     text.pose.position.x = in.position.x();
     text.pose.position.y = in.position.y();
     text.pose.position.z = -in.depth + 1.6;  // [m] above the hull top
-    text.pose.orientation.w = 1.0;
-    text.scale.z = 0.45;  // [m] letter height
-    text.color.r = 1.0f;
-    text.color.g = 0.35f;
-    text.color.b = 1.0f;
-    text.color.a = 1.0f;
     std::ostringstream os;
     os << "DOCK " << state;
     if (in.light_found) {
@@ -252,31 +249,18 @@ class DockServer {
     text.text = os.str();
     a.markers.push_back(text);
 
-    visualization_msgs::Marker light;
-    light.header = text.header;
-    light.ns = "dock_light";
-    light.type = visualization_msgs::Marker::SPHERE;
+    // A 0.3 m sphere: drawn larger than the lens.
+    visualization_msgs::Marker light = makeMarker(
+        header, "dock_light", visualization_msgs::Marker::SPHERE, 0.3, 1.0f, 1.0f, 0.2f, 1.0f);
     light.pose.position.x = hole.x();
     light.pose.position.y = hole.y();
     light.pose.position.z = -params_.light_depth;
-    light.pose.orientation.w = 1.0;
-    light.scale.x = light.scale.y = light.scale.z = 0.3;  // [m] drawn larger than the lens
-    light.color.r = 1.0f;
-    light.color.g = 1.0f;
-    light.color.b = 0.2f;
-    light.color.a = 1.0f;
     a.markers.push_back(light);
 
-    visualization_msgs::Marker axis;
-    axis.header = text.header;
-    axis.ns = "dock_hole_axis";
-    axis.type = visualization_msgs::Marker::LINE_LIST;
-    axis.pose.orientation.w = 1.0;
-    axis.scale.x = 0.05;  // [m] line width
-    axis.color.r = 1.0f;
-    axis.color.g = 1.0f;
-    axis.color.b = 0.2f;
-    axis.color.a = 0.8f;
+    // Lines 0.05 m wide.
+    visualization_msgs::Marker axis =
+        makeMarker(header, "dock_hole_axis", visualization_msgs::Marker::LINE_LIST, 0.05, 1.0f,
+                   1.0f, 0.2f, 0.8f);
     geometry_msgs::Point top, bottom;
     top.x = bottom.x = hole.x();
     top.y = bottom.y = hole.y();
