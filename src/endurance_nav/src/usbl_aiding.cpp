@@ -244,13 +244,25 @@ void UsblAiding::reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& cov
   recent_rejections_.clear();
 }
 
-UsblAiding::Jacobian UsblAiding::jacobian(const Eigen::Vector2d& d,
-                                          const Eigen::Vector2d& rotated) {
-  // o = c - b J rotated - s d, J v = (-v_y, v_x).
+Eigen::Vector2d UsblAiding::predict(const State& x, const Eigen::Vector2d& d,
+                                    const Eigen::Vector2d& to_transponder) {
+  // o = c + (R(-b) / (1 + s) - I) d; a fix adds (R(-b) - I) D (section 2), exactly: the heading
+  // error is ~2 deg near the magnetic pole, and its second-order term b^2/2 is 0.06 % of every
+  // length, as large as the scale error itself.
+  const Eigen::Rotation2Dd unrotate(-x(2));
+  return x.head<2>() + unrotate * d / (1.0 + x(3)) - d + unrotate * to_transponder - to_transponder;
+}
+
+UsblAiding::Jacobian UsblAiding::jacobian(const State& x, const Eigen::Vector2d& d,
+                                          const Eigen::Vector2d& to_transponder) {
+  // d/db R(-b) v = -J R(-b) v with J v = (-v_y, v_x); d/ds (1 + s)^-1 = -(1 + s)^-2.
+  const Eigen::Rotation2Dd unrotate(-x(2));
+  const Eigen::Vector2d rd = unrotate * d;
+  const Eigen::Vector2d rotated = rd / (1.0 + x(3)) + unrotate * to_transponder;
   Jacobian h;
   h.leftCols<2>().setIdentity();
   h.col(2) = Eigen::Vector2d(rotated.y(), -rotated.x());
-  h.col(3) = -d;
+  h.col(3) = -rd / ((1.0 + x(3)) * (1.0 + x(3)));
   return h;
 }
 
@@ -268,13 +280,12 @@ UsblAiding::Covariance UsblAiding::propagatedCovariance(const Eigen::Matrix2d& o
 }
 
 Eigen::Vector2d UsblAiding::offset(const Eigen::Vector2d& odom_xy) const {
-  const Eigen::Vector2d d = odom_xy - odom_origin_;
-  return jacobian(d, d) * x_;
+  return predict(x_, odom_xy - odom_origin_, Eigen::Vector2d::Zero());
 }
 
 Eigen::Matrix2d UsblAiding::covariance(const OdomSnapshot& now) const {
   const Eigen::Vector2d d = now.position.head<2>() - odom_origin_;
-  const Jacobian h = jacobian(d, d);
+  const Jacobian h = jacobian(x_, d, Eigen::Vector2d::Zero());
   const Eigen::Matrix2d c = h * propagatedCovariance(now.covariance_xy, now.stamp) * h.transpose();
   return 0.5 * (c + c.transpose());
 }
@@ -304,8 +315,12 @@ bool UsblAiding::sectorDistrusted(int sector, double stamp) const {
   return stamp < sector_distrust_until_[static_cast<std::size_t>(sector)];
 }
 
-void UsblAiding::fuse(const Eigen::Vector2d& z, const Jacobian& h, const Eigen::Matrix2d& r,
-                      double stamp, const Eigen::Matrix2d& odom_cov_at) {
+void UsblAiding::fuse(const Candidate& fix) {
+  const Eigen::Matrix2d& r = fix.noise;
+  const Eigen::Matrix2d& odom_cov_at = fix.odom_covariance;
+  const double stamp = fix.report.stamp;
+  // Linearised at the current estimate (extended Kalman filter).
+  const Jacobian h = jacobian(x_, fix.d, fix.to_transponder);
   Covariance p;
   Eigen::Matrix2d noise = r;
   if (stamp >= ref_stamp_) {
@@ -325,7 +340,7 @@ void UsblAiding::fuse(const Eigen::Vector2d& z, const Jacobian& h, const Eigen::
   }
   const Eigen::Matrix2d s = h * p * h.transpose() + noise;
   const Eigen::Matrix<double, 4, 2> gain = p * h.transpose() * s.inverse();
-  x_ += gain * (z - h * x_);
+  x_ += gain * (fix.offset_measurement - predict(x_, fix.d, fix.to_transponder));
   // Joseph form: stays symmetric positive semi-definite over thousands of fixes.
   const Covariance a = Covariance::Identity() - gain * h;
   p_ = a * p * a.transpose() + gain * noise * gain.transpose();
@@ -364,18 +379,19 @@ std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot
   report.bearing = g.bearing;
   const Eigen::Vector2d odom_xy = at_fix.position.head<2>();
   const Eigen::Vector2d d = odom_xy - odom_origin_;
-  const Jacobian h = jacobian(d, d + g.to_transponder);
+  const Jacobian h = jacobian(x_, d, g.to_transponder);
   const Eigen::Vector2d z = g.vehicle_xy - odom_xy;
   const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * g.sigma * g.sigma;
   const Covariance prior = propagatedCovariance(at_fix.covariance_xy, fix.stamp);
-  report.innovation = z - h * x_;
+  report.innovation = z - predict(x_, d, g.to_transponder);
   report.gate_statistic = mahalanobis2(
       report.innovation, capCovariance(h * prior * h.transpose(), config_.gate_cap_sigma) + r);
 
   Candidate c;
   c.report = report;
   c.offset_measurement = z;
-  c.h = h;
+  c.d = d;
+  c.to_transponder = g.to_transponder;
   c.noise = r;
   c.odom_covariance = at_fix.covariance_xy;
   c.prior_state = x_;
@@ -454,12 +470,13 @@ void UsblAiding::decide(std::size_t index, std::vector<FixReport>* out) {
     const Candidate& m = candidates_[j];
     const Eigen::Matrix2d w = m.noise.inverse();
     info += w;
-    info_nu += w * (m.offset_measurement - m.h * anchor.prior_state);
+    info_nu += w * (m.offset_measurement - predict(anchor.prior_state, m.d, m.to_transponder));
   }
   const Eigen::Matrix2d r_bar = info.inverse();
   const Eigen::Vector2d nu_bar = r_bar * info_nu;
+  const Jacobian h_anchor = jacobian(anchor.prior_state, anchor.d, anchor.to_transponder);
   const double bias_stat =
-      mahalanobis2(nu_bar, capCovariance(anchor.h * anchor.prior_covariance * anchor.h.transpose(),
+      mahalanobis2(nu_bar, capCovariance(h_anchor * anchor.prior_covariance * h_anchor.transpose(),
                                          config_.gate_cap_sigma) +
                                r_bar);
   c.decided = true;
@@ -481,7 +498,7 @@ void UsblAiding::decide(std::size_t index, std::vector<FixReport>* out) {
   }
   c.report.verdict = FixVerdict::kAccepted;
   recent_rejections_.clear();
-  fuse(c.offset_measurement, c.h, c.noise, c.report.stamp, c.odom_covariance);
+  fuse(c);
   out->push_back(c.report);
 }
 
@@ -490,9 +507,10 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
   while (recent_rejections_.size() > n) recent_rejections_.pop_front();
   if (recent_rejections_.size() < n) return;
   const Candidate& newest = recent_rejections_.back();
-  const Eigen::Matrix2d p = newest.h *
+  const Jacobian h_newest = jacobian(x_, newest.d, newest.to_transponder);
+  const Eigen::Matrix2d p = h_newest *
                             propagatedCovariance(newest.odom_covariance, newest.report.stamp) *
-                            newest.h.transpose();
+                            h_newest.transpose();
   Eigen::Vector2d ev;
   Eigen::Matrix2d vec;
   symmetricEigen2(p, &ev, &vec);
@@ -504,18 +522,19 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
     if (c.report.stamp < newest.report.stamp - config_.window_time * 4.0) return;
     const Eigen::Matrix2d w = c.noise.inverse();
     info += w;
-    info_nu += w * (c.offset_measurement - c.h * x_);
+    info_nu += w * (c.offset_measurement - predict(x_, c.d, c.to_transponder));
   }
   const Eigen::Matrix2d r_bar = info.inverse();
   const Eigen::Vector2d nu_bar = r_bar * info_nu;
   double scatter = 0.0;
   for (const auto& c : recent_rejections_) {
-    scatter += mahalanobis2(c.offset_measurement - c.h * x_ - nu_bar, c.noise);
+    scatter +=
+        mahalanobis2(c.offset_measurement - predict(x_, c.d, c.to_transponder) - nu_bar, c.noise);
   }
   if (scatter > chi2Quantile999(2 * (static_cast<int>(n) - 1))) return;
   if (!(mahalanobis2(nu_bar, p + r_bar) <= config_.gate_chi2)) return;
   for (auto& c : recent_rejections_) {
-    fuse(c.offset_measurement, c.h, c.noise, c.report.stamp, c.odom_covariance);
+    fuse(c);
     c.report.verdict = FixVerdict::kAccepted;
     c.report.reacquired = true;
     out->push_back(c.report);

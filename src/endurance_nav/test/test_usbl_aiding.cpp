@@ -348,6 +348,32 @@ TEST_F(UsblAidingTest, SecondTransponderMakesTheHeadingErrorObservable) {
   EXPECT_EQ(reports[0].verdict, FixVerdict::kRejectedInvalid);
 }
 
+TEST_F(UsblAidingTest, LargeHeadingErrorIsModelledExactly) {
+  // At 5 deg the small-angle form of the rotation misses b^2/2 = 0.38 % of every length: 3.8 m
+  // along the track at 1 km, the same on every mission (here it gave a mean far-end error of
+  // 4.4 m, 11 as NEES). The exact rotation leaves the noise.
+  config_.transponders = {{"B01", Eigen::Vector3d(6.0, 4.0, -8.0)},
+                          {"B02", Eigen::Vector3d(-600.0, 100.0, -8.0)}};
+  config_.heading_error_sigma = 0.1;
+  const double b = 0.0873, s = 0.002;
+  const int runs = 10;
+  Eigen::Vector2d far_mean = Eigen::Vector2d::Zero();
+  double scale_mean = 0.0, heading_mean = 0.0, nees_mean = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    UsblAiding aiding(config_);
+    const TrackResult r = runBiasedTrack(config_, b, s, 1000.0, 10 + k, &aiding);
+    far_mean += r.far_error / runs;
+    scale_mean += aiding.scaleError() / runs;
+    heading_mean += aiding.headingError() / runs;
+    nees_mean += mahalanobis(r.far_error, r.far_covariance) / runs;
+    EXPECT_LT(r.end_error.norm(), 1.0) << "seed " << 10 + k;
+  }
+  EXPECT_LT(std::abs(far_mean.x()), 1.0);
+  EXPECT_NEAR(scale_mean, s, 0.001);
+  EXPECT_NEAR(heading_mean, b, 0.002);
+  EXPECT_LT(nees_mean, 4.0);  // 2 for a consistent filter
+}
+
 TEST_F(UsblAidingTest, OneConfiguredTransponderIgnoresOtherIds) {
   UsblAiding aiding(config_);  // no transponder list: the one at transponder_position
   aiding.reset(Eigen::Vector2d::Zero(), Eigen::Matrix2d::Identity(),

@@ -18,16 +18,21 @@
 //    plain translation: dead reckoning integrates the DVL velocity rotated by the AHRS heading,
 //    so a constant heading error b and a DVL scale error s rotate and stretch the whole
 //    dead-reckoned track about its start. With d = p_odom - p_odom(start) (horizontal) and
-//    J the +90 deg rotation,
-//        o = c - b J d - s d,
+//    R(a) the rotation by a,
+//        o = c + (R(-b) / (1 + s) - I) d   (~ c - b J d - s d, J the +90 deg rotation),
 //    where c (2-D) is the start offset plus a random walk whose increments are exactly the odom
 //    filter's covariance growth between two times (the white and the unmodelled errors; read from
 //    the state history). The filter state is x = [c, b, s] with priors heading_error_sigma and
 //    scale_error_sigma. Near the start (the hole) d is small, so the errors that grew on the way
 //    out and shrank on the way back do not make the estimate distrust dead reckoning at the end.
 //    A fix is rotated into map by the same biased heading, so its computed position is
-//    p_fix = p_true - b J D, with D the horizontal vector from the vehicle to the transponder:
-//        z = p_fix - p_odom = c - b J (d + D) - s d + noise.
+//    p_fix = T - R(b) D_true = p_true + (I - R(-b)) D, with D the horizontal vector from the
+//    vehicle to the transponder as the fix gives it:
+//        z = p_fix - p_odom = c + (R(-b) / (1 + s) - I) d + (R(-b) - I) D + noise.
+//    The model is kept exact and linearised at the estimate for each update (an extended Kalman
+//    filter): the heading error near the south magnetic pole is degrees, and the second-order
+//    term of the small-angle form, b^2/2 of every length (0.06 % at 2 deg), would otherwise
+//    shorten all fixes towards their transponder and be taken for a scale error.
 //    When consistent, d + D = T - p(start): with the transponder at the start a heading-up USBL
 //    cannot see a heading error (it is as rotated as dead reckoning), and the estimate stays
 //    rotated about the hole by b while the reported covariance grows with |d| sigma_b, as the
@@ -205,8 +210,9 @@ class UsblAiding {
  private:
   struct Candidate {
     FixReport report;
-    Eigen::Vector2d offset_measurement;  // z
-    Jacobian h;                          // z = h x + noise
+    Eigen::Vector2d offset_measurement;  // z = predict(x, d, to_transponder) + noise
+    Eigen::Vector2d d;                   // [m] odom displacement from the track's start
+    Eigen::Vector2d to_transponder;      // [m] D of the fix
     Eigen::Matrix2d noise;
     Eigen::Matrix2d odom_covariance;  // odom xy covariance at the fix's time
     State prior_state;                // estimate when the fix arrived
@@ -216,16 +222,20 @@ class UsblAiding {
     bool decided = false;
   };
 
-  /// Jacobian of an offset whose rotation acts on `rotated` (d for the offset, d + D for a fix).
-  static Jacobian jacobian(const Eigen::Vector2d& d, const Eigen::Vector2d& rotated);
+  /// The offset at odom displacement d from the start (to_transponder = 0), or what a fix with
+  /// vehicle-to-transponder vector D measures (section 2), for state x.
+  static Eigen::Vector2d predict(const State& x, const Eigen::Vector2d& d,
+                                 const Eigen::Vector2d& to_transponder);
+  /// Its Jacobian with respect to the state, at x.
+  static Jacobian jacobian(const State& x, const Eigen::Vector2d& d,
+                           const Eigen::Vector2d& to_transponder);
   Covariance propagatedCovariance(const Eigen::Matrix2d& odom_cov_at, double stamp) const;
   bool inMask(const Eigen::Vector2d& xy) const;
   int sectorOf(double bearing, int transponder) const;
   /// Index into transponders_ of the fix's transponder id, -1 when it is not one of them.
   int transponderOf(const std::string& id);
   bool sectorDistrusted(int sector, double stamp) const;
-  void fuse(const Eigen::Vector2d& z, const Jacobian& h, const Eigen::Matrix2d& r, double stamp,
-            const Eigen::Matrix2d& odom_cov_at);
+  void fuse(const Candidate& fix);
   void decide(std::size_t index, std::vector<FixReport>* out);
   std::vector<FixReport> decideReady(const OdomSnapshot& now);
   void tryReacquire(std::vector<FixReport>* out);
