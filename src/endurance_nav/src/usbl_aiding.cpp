@@ -244,25 +244,42 @@ void UsblAiding::reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& cov
   recent_rejections_.clear();
 }
 
-Eigen::Vector2d UsblAiding::predict(const State& x, const Eigen::Vector2d& d,
-                                    const Eigen::Vector2d& to_transponder) {
-  // o = c + (R(-b) / (1 + s) - I) d; a fix adds (R(-b) - I) D (section 2), exactly: the heading
-  // error is ~2 deg near the magnetic pole, and its second-order term b^2/2 is 0.06 % of every
-  // length, as large as the scale error itself.
-  const Eigen::Rotation2Dd unrotate(-x(2));
-  return x.head<2>() + unrotate * d / (1.0 + x(3)) - d + unrotate * to_transponder - to_transponder;
+Eigen::Vector2d UsblAiding::offsetAt(const State& x, const Eigen::Vector2d& d) {
+  // o = c + (R(-b) / (1 + s) - I) d (section 2), exactly: the heading error is ~2 deg near the
+  // magnetic pole, and its second-order term b^2/2 is 0.06 % of every length, as large as the
+  // scale error itself.
+  return x.head<2>() + Eigen::Rotation2Dd(-x(2)) * d / (1.0 + x(3)) - d;
 }
 
-UsblAiding::Jacobian UsblAiding::jacobian(const State& x, const Eigen::Vector2d& d,
-                                          const Eigen::Vector2d& to_transponder) {
+UsblAiding::Jacobian UsblAiding::offsetJacobian(const State& x, const Eigen::Vector2d& d) {
   // d/db R(-b) v = -J R(-b) v with J v = (-v_y, v_x); d/ds (1 + s)^-1 = -(1 + s)^-2.
-  const Eigen::Rotation2Dd unrotate(-x(2));
-  const Eigen::Vector2d rd = unrotate * d;
-  const Eigen::Vector2d rotated = rd / (1.0 + x(3)) + unrotate * to_transponder;
+  const Eigen::Vector2d rd = Eigen::Rotation2Dd(-x(2)) * d / (1.0 + x(3));
   Jacobian h;
   h.leftCols<2>().setIdentity();
-  h.col(2) = Eigen::Vector2d(rotated.y(), -rotated.x());
-  h.col(3) = -rd / ((1.0 + x(3)) * (1.0 + x(3)));
+  h.col(2) = Eigen::Vector2d(rd.y(), -rd.x());
+  h.col(3) = -rd / (1.0 + x(3));
+  return h;
+}
+
+Eigen::Vector2d UsblAiding::predictFix(const State& x, const Eigen::Vector2d& d,
+                                       const Eigen::Vector2d& transponder) {
+  // The fix's vehicle-to-transponder vector as the state predicts it, R(b) (T - p), rotated by the
+  // same heading error as the fix: with A = T - c (T from the track's start), T - p =
+  // A - R(-b) d / (1 + s), and z = T - d - R(b) (T - p) = c + (I - R(b)) A + (1 / (1 + s) - 1) d.
+  // Evaluated at the prediction, not at the fix's own (noisy) vector: a Jacobian taken at the
+  // measurement would carry the fix's noise, metres at long range, as a lever on b.
+  const Eigen::Vector2d a = transponder - x.head<2>();
+  return x.head<2>() + a - Eigen::Rotation2Dd(x(2)) * a + (1.0 / (1.0 + x(3)) - 1.0) * d;
+}
+
+UsblAiding::Jacobian UsblAiding::fixJacobian(const State& x, const Eigen::Vector2d& d,
+                                             const Eigen::Vector2d& transponder) {
+  const Eigen::Rotation2Dd rotate(x(2));
+  const Eigen::Vector2d ra = rotate * (transponder - x.head<2>());
+  Jacobian h;
+  h.leftCols<2>() = rotate.toRotationMatrix();
+  h.col(2) = Eigen::Vector2d(ra.y(), -ra.x());  // -J R(b) A
+  h.col(3) = -d / ((1.0 + x(3)) * (1.0 + x(3)));
   return h;
 }
 
@@ -280,12 +297,12 @@ UsblAiding::Covariance UsblAiding::propagatedCovariance(const Eigen::Matrix2d& o
 }
 
 Eigen::Vector2d UsblAiding::offset(const Eigen::Vector2d& odom_xy) const {
-  return predict(x_, odom_xy - odom_origin_, Eigen::Vector2d::Zero());
+  return offsetAt(x_, odom_xy - odom_origin_);
 }
 
 Eigen::Matrix2d UsblAiding::covariance(const OdomSnapshot& now) const {
   const Eigen::Vector2d d = now.position.head<2>() - odom_origin_;
-  const Jacobian h = jacobian(x_, d, Eigen::Vector2d::Zero());
+  const Jacobian h = offsetJacobian(x_, d);
   const Eigen::Matrix2d c = h * propagatedCovariance(now.covariance_xy, now.stamp) * h.transpose();
   return 0.5 * (c + c.transpose());
 }
@@ -320,7 +337,7 @@ void UsblAiding::fuse(const Candidate& fix) {
   const Eigen::Matrix2d& odom_cov_at = fix.odom_covariance;
   const double stamp = fix.report.stamp;
   // Linearised at the current estimate (extended Kalman filter).
-  const Jacobian h = jacobian(x_, fix.d, fix.to_transponder);
+  const Jacobian h = fixJacobian(x_, fix.d, fix.transponder_xy);
   Covariance p;
   Eigen::Matrix2d noise = r;
   if (stamp >= ref_stamp_) {
@@ -340,7 +357,7 @@ void UsblAiding::fuse(const Candidate& fix) {
   }
   const Eigen::Matrix2d s = h * p * h.transpose() + noise;
   const Eigen::Matrix<double, 4, 2> gain = p * h.transpose() * s.inverse();
-  x_ += gain * (fix.offset_measurement - predict(x_, fix.d, fix.to_transponder));
+  x_ += gain * (fix.offset_measurement - predictFix(x_, fix.d, fix.transponder_xy));
   // Joseph form: stays symmetric positive semi-definite over thousands of fixes.
   const Covariance a = Covariance::Identity() - gain * h;
   p_ = a * p * a.transpose() + gain * noise * gain.transpose();
@@ -379,11 +396,13 @@ std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot
   report.bearing = g.bearing;
   const Eigen::Vector2d odom_xy = at_fix.position.head<2>();
   const Eigen::Vector2d d = odom_xy - odom_origin_;
-  const Jacobian h = jacobian(x_, d, g.to_transponder);
+  const Eigen::Vector2d t_rel =
+      transponders_[static_cast<std::size_t>(transponder)].position.head<2>() - odom_origin_;
+  const Jacobian h = fixJacobian(x_, d, t_rel);
   const Eigen::Vector2d z = g.vehicle_xy - odom_xy;
   const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * g.sigma * g.sigma;
   const Covariance prior = propagatedCovariance(at_fix.covariance_xy, fix.stamp);
-  report.innovation = z - predict(x_, d, g.to_transponder);
+  report.innovation = z - predictFix(x_, d, t_rel);
   report.gate_statistic = mahalanobis2(
       report.innovation, capCovariance(h * prior * h.transpose(), config_.gate_cap_sigma) + r);
 
@@ -391,7 +410,7 @@ std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot
   c.report = report;
   c.offset_measurement = z;
   c.d = d;
-  c.to_transponder = g.to_transponder;
+  c.transponder_xy = t_rel;
   c.noise = r;
   c.odom_covariance = at_fix.covariance_xy;
   c.prior_state = x_;
@@ -470,11 +489,11 @@ void UsblAiding::decide(std::size_t index, std::vector<FixReport>* out) {
     const Candidate& m = candidates_[j];
     const Eigen::Matrix2d w = m.noise.inverse();
     info += w;
-    info_nu += w * (m.offset_measurement - predict(anchor.prior_state, m.d, m.to_transponder));
+    info_nu += w * (m.offset_measurement - predictFix(anchor.prior_state, m.d, m.transponder_xy));
   }
   const Eigen::Matrix2d r_bar = info.inverse();
   const Eigen::Vector2d nu_bar = r_bar * info_nu;
-  const Jacobian h_anchor = jacobian(anchor.prior_state, anchor.d, anchor.to_transponder);
+  const Jacobian h_anchor = fixJacobian(anchor.prior_state, anchor.d, anchor.transponder_xy);
   const double bias_stat =
       mahalanobis2(nu_bar, capCovariance(h_anchor * anchor.prior_covariance * h_anchor.transpose(),
                                          config_.gate_cap_sigma) +
@@ -507,7 +526,7 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
   while (recent_rejections_.size() > n) recent_rejections_.pop_front();
   if (recent_rejections_.size() < n) return;
   const Candidate& newest = recent_rejections_.back();
-  const Jacobian h_newest = jacobian(x_, newest.d, newest.to_transponder);
+  const Jacobian h_newest = fixJacobian(x_, newest.d, newest.transponder_xy);
   const Eigen::Matrix2d p = h_newest *
                             propagatedCovariance(newest.odom_covariance, newest.report.stamp) *
                             h_newest.transpose();
@@ -522,14 +541,14 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
     if (c.report.stamp < newest.report.stamp - config_.window_time * 4.0) return;
     const Eigen::Matrix2d w = c.noise.inverse();
     info += w;
-    info_nu += w * (c.offset_measurement - predict(x_, c.d, c.to_transponder));
+    info_nu += w * (c.offset_measurement - predictFix(x_, c.d, c.transponder_xy));
   }
   const Eigen::Matrix2d r_bar = info.inverse();
   const Eigen::Vector2d nu_bar = r_bar * info_nu;
   double scatter = 0.0;
   for (const auto& c : recent_rejections_) {
-    scatter +=
-        mahalanobis2(c.offset_measurement - predict(x_, c.d, c.to_transponder) - nu_bar, c.noise);
+    scatter += mahalanobis2(c.offset_measurement - predictFix(x_, c.d, c.transponder_xy) - nu_bar,
+                            c.noise);
   }
   if (scatter > chi2Quantile999(2 * (static_cast<int>(n) - 1))) return;
   if (!(mahalanobis2(nu_bar, p + r_bar) <= config_.gate_chi2)) return;

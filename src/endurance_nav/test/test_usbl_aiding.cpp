@@ -303,10 +303,12 @@ TEST_F(UsblAidingTest, ScaleErrorIsEstimatedFromLongRangeFixes) {
   const TrackResult r = runBiasedTrack(config_, 0.0, 0.004, 1000.0, 3, &aiding);
   EXPECT_NEAR(aiding.scaleError(), 0.004, 0.0015);
   EXPECT_LT(aiding.scaleErrorSigma(), config_.scale_error_sigma);
-  // DR is 4 m long at the far end; the estimate there (scale learnt on the way out) is covered by
-  // its covariance.
+  // DR is 4 m long at the far end; the estimate there (scale learnt on the way out) is not. With
+  // the only transponder at the start the heading error stays unobserved (its sigma the prior's)
+  // whatever its true value, 0 here: the lateral error is left to the covariance, which covers it.
   EXPECT_NEAR(r.dr_far_error.x(), 4.0, 0.1);
-  EXPECT_LT(r.far_error.norm(), r.dr_far_error.norm());
+  EXPECT_LT(std::abs(r.far_error.x()), 0.5 * std::abs(r.dr_far_error.x()));
+  EXPECT_GT(aiding.headingErrorSigma(), 0.9 * config_.heading_error_sigma);
   EXPECT_LT(mahalanobis(r.far_error, r.far_covariance), 13.82);
   EXPECT_LT(r.end_error.norm(), 0.5);
 }

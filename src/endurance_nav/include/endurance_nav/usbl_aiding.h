@@ -25,20 +25,20 @@
 //    the state history). The filter state is x = [c, b, s] with priors heading_error_sigma and
 //    scale_error_sigma. Near the start (the hole) d is small, so the errors that grew on the way
 //    out and shrank on the way back do not make the estimate distrust dead reckoning at the end.
-//    A fix is rotated into map by the same biased heading, so its computed position is
-//    p_fix = T - R(b) D_true = p_true + (I - R(-b)) D, with D the horizontal vector from the
-//    vehicle to the transponder as the fix gives it:
-//        z = p_fix - p_odom = c + (R(-b) / (1 + s) - I) d + (R(-b) - I) D + noise.
-//    The model is kept exact and linearised at the estimate for each update (an extended Kalman
-//    filter): the heading error near the south magnetic pole is degrees, and the second-order
-//    term of the small-angle form, b^2/2 of every length (0.06 % at 2 deg), would otherwise
-//    shorten all fixes towards their transponder and be taken for a scale error.
-//    When consistent, d + D = T - p(start): with the transponder at the start a heading-up USBL
-//    cannot see a heading error (it is as rotated as dead reckoning), and the estimate stays
+//    A fix is rotated into map by the same biased heading: the vector from the vehicle to the
+//    transponder it gives is D = R(b) (T - p_true) + noise, so with A = T - c (T taken from the
+//    track's odom start) it measures
+//        z = p_fix - p_odom = T - d - D = c + (I - R(b)) A + (1 / (1 + s) - 1) d + noise
+//    (~ c - b J A - s d). The model is kept exact and linearised at the estimate for each update
+//    (an extended Kalman filter): the heading error near the south magnetic pole is degrees, and
+//    the small-angle form misses b^2/2 of every length (0.06 % at 2 deg, 3.8 m at 1 km for 5 deg).
+//    The rotated vector is the predicted one (A), never the fix's own D: D carries the fix's
+//    noise (metres at long range), which as a lever on b would make the heading error look
+//    observable from the noise alone. With the transponder at the start (A small) a heading-up
+//    USBL cannot see a heading error (it is as rotated as dead reckoning), and the estimate stays
 //    rotated about the hole by b while the reported covariance grows with |d| sigma_b, as the
-//    truth does. A second transponder T2 far from the start observes b with the lever
-//    |T2 - p(start)|. The scale
-//    error is observable from long-range fixes. A fix measures z at its own time of validity
+//    truth does. A second transponder T2 far from the start observes b with the lever |A|. The
+//    scale error is observable from long-range fixes. A fix measures z at its own time of validity
 //    ("displacement compensation": the odom history gives where DR put the vehicle then). A fix
 //    older than the newest fused one is applied with its noise increased by the random walk in
 //    between, which is exact for a random walk; fixes older than the history are rejected.
@@ -210,9 +210,9 @@ class UsblAiding {
  private:
   struct Candidate {
     FixReport report;
-    Eigen::Vector2d offset_measurement;  // z = predict(x, d, to_transponder) + noise
+    Eigen::Vector2d offset_measurement;  // z = predictFix(x, d, transponder_xy) + noise
     Eigen::Vector2d d;                   // [m] odom displacement from the track's start
-    Eigen::Vector2d to_transponder;      // [m] D of the fix
+    Eigen::Vector2d transponder_xy;      // [m] map xy of the transponder - the track's odom start
     Eigen::Matrix2d noise;
     Eigen::Matrix2d odom_covariance;  // odom xy covariance at the fix's time
     State prior_state;                // estimate when the fix arrived
@@ -222,13 +222,15 @@ class UsblAiding {
     bool decided = false;
   };
 
-  /// The offset at odom displacement d from the start (to_transponder = 0), or what a fix with
-  /// vehicle-to-transponder vector D measures (section 2), for state x.
-  static Eigen::Vector2d predict(const State& x, const Eigen::Vector2d& d,
-                                 const Eigen::Vector2d& to_transponder);
-  /// Its Jacobian with respect to the state, at x.
-  static Jacobian jacobian(const State& x, const Eigen::Vector2d& d,
-                           const Eigen::Vector2d& to_transponder);
+  /// The offset at odom displacement d from the start, for state x (section 2), and its Jacobian.
+  static Eigen::Vector2d offsetAt(const State& x, const Eigen::Vector2d& d);
+  static Jacobian offsetJacobian(const State& x, const Eigen::Vector2d& d);
+  /// What a fix measures (z) at odom displacement d of a transponder at `transponder` (map xy
+  /// minus the track's odom start), for state x, and its Jacobian.
+  static Eigen::Vector2d predictFix(const State& x, const Eigen::Vector2d& d,
+                                    const Eigen::Vector2d& transponder);
+  static Jacobian fixJacobian(const State& x, const Eigen::Vector2d& d,
+                              const Eigen::Vector2d& transponder);
   Covariance propagatedCovariance(const Eigen::Matrix2d& odom_cov_at, double stamp) const;
   bool inMask(const Eigen::Vector2d& xy) const;
   int sectorOf(double bearing, int transponder) const;
