@@ -17,8 +17,9 @@
 //   BENCH nav_aided_return_nees_mean <v>     mean over the aided and glacier missions of the
 //                                            final error's NEES under the filter's own reported
 //                                            covariance (2 for a consistent filter)
-//   BENCH nav_one_transponder_*              the same aided, glacier and far-end figures with only
-//                                            the transponder at the hole (the seed's deployment)
+//   BENCH nav_one_transponder_*              the same aided, glacier, far-end and NEES figures
+//                                            with only the transponder at the hole (the seed's
+//                                            deployment)
 //   BENCH nav_missions_sim_hours <v> h       simulated time behind these figures
 // Usage: bench_nav_missions [--missions N] [--threads T] [--seed S]   (defaults 20 and 2; --seed
 // runs only that seed's missions; BENCH_NAV_TRACE=1 prints their error traces)
@@ -155,7 +156,7 @@ int main(int argc, char** argv) {
     }
     for (auto& t : pool) t.join();
 
-    std::vector<double> dr_pct, aided_err, aided_err1, max_err, max_err1, nees_aided;
+    std::vector<double> dr_pct, aided_err, aided_err1, max_err, max_err1, nees_aided, nees_aided1;
     // Multipath cost: each glacier mission against its clean twin (same seed).
     double mp_cost = -1e9, mp_cost_max = -1e9;
     for (const Job& g : jobs) {
@@ -189,7 +190,10 @@ int main(int argc, char** argv) {
         max_err.push_back(r.max_error_aided);
         nees_aided.push_back(r.return_nees_aided);
       }
-      if (j.kind == "aided1" || j.kind == "glacier1") max_err1.push_back(r.max_error_aided);
+      if (j.kind == "aided1" || j.kind == "glacier1") {
+        max_err1.push_back(r.max_error_aided);
+        nees_aided1.push_back(r.return_nees_aided);
+      }
       std::fprintf(
           stderr,
           "%-8s seed %u: %.0f m in %.0f s, return error aided %.2f m, DR %.2f m, max "
@@ -228,6 +232,8 @@ int main(int argc, char** argv) {
     std::printf("BENCH nav_one_transponder_glacier_aided_minus_dr_m %.3f m\n", glacier_worst1);
     std::printf("BENCH nav_one_transponder_aided_max_error_p50_m %.2f m\n",
                 percentile(max_err1, 0.5));
+    std::printf("BENCH nav_one_transponder_aided_return_nees_mean %.2f chi2_2dof\n",
+                mean(nees_aided1));
     std::printf("BENCH nav_missions_sim_hours %.1f h\n", sim_seconds / 3600.0);
     return incomplete > 0 ? 1 : 0;
   } catch (const std::exception& e) {
