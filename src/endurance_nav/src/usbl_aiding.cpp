@@ -246,8 +246,8 @@ void UsblAiding::reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& cov
 
 Eigen::Vector2d UsblAiding::offsetAt(const State& x, const Eigen::Vector2d& d) {
   // o = c + (R(-b) / (1 + s) - I) d (section 2), exactly: the heading error is ~2 deg near the
-  // magnetic pole, and its second-order term b^2/2 is 0.06 % of every length, as large as the
-  // scale error itself.
+  // magnetic pole, and its second-order term b^2/2 is 0.06 % of every length, a third of the
+  // DVL's scale error.
   return x.head<2>() + Eigen::Rotation2Dd(-x(2)) * d / (1.0 + x(3)) - d;
 }
 
