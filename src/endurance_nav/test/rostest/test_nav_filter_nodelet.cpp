@@ -225,7 +225,17 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   EXPECT_LT(std::abs(err_after - err_before), 0.5)
       << "before " << err_before << " m, after " << err_after << " m, down "
       << first_after.header.stamp.toSec() - before_restart.header.stamp.toSec() << " s";
-  EXPECT_LT(err_after, 1.5);
+  // With the only transponder at the start the heading error is unobserved (it rotates dead
+  // reckoning and fixes alike), so 80 m out the filter reports metres of lateral uncertainty:
+  // the position after the restart is held to what the filter says of it, not to a fixed figure.
+  Eigen::Matrix2d p_after;
+  p_after << first_after.pose.covariance[0], first_after.pose.covariance[1],
+      first_after.pose.covariance[6], first_after.pose.covariance[7];
+  const Eigen::Vector3d t_after = truthAt(truth_by_stamp, first_after.header.stamp.toSec());
+  const Eigen::Vector2d e_after(first_after.pose.pose.position.x - t_after.x(),
+                                first_after.pose.pose.position.y - t_after.y());
+  EXPECT_LT(e_after.dot(p_after.inverse() * e_after), 13.82)  // chi2(2), 99.9 %
+      << "error " << e_after.transpose() << " m, covariance " << p_after;
   EXPECT_TRUE(tf_buffer.canTransform("map", "odom", ros::Time(0)));
   EXPECT_TRUE(tf_buffer.canTransform("odom", "base_link", ros::Time(0)));
   // The periodic checkpoint is on disk and recent.
