@@ -64,12 +64,12 @@ inline std::size_t warnUnread(const ParamReader& params, const std::string& node
 }
 
 /// A node or nodelet could not start (e.g. a parameter outside its range): publishes an ERROR
-/// status on /diagnostics (latched; waits up to 1 s for a monitor to connect), logs the error
+/// status on /diagnostics (latched; waits up to 1 s for a monitor to connect), logs it as FATAL
 /// and throws it on, so that a nodelet's loader process exits non-zero and a node's main can
 /// return non-zero. Only on the way out of a failed start, never in a running loop.
 [[noreturn]] inline void failStartup(const std::string& node_name, const std::string& hardware_id,
                                      const std::exception& error) {
-  ROS_ERROR("%s: cannot start: %s", node_name.c_str(), error.what());
+  ROS_FATAL("%s: cannot start: %s", node_name.c_str(), error.what());
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1, true);
   diagnostic_msgs::DiagnosticArray array;
