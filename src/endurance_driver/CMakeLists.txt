@@ -4,6 +4,7 @@ project(endurance_driver)
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
+  endurance_common
   camera_info_manager
   cv_bridge
   diagnostic_updater
@@ -23,7 +24,8 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS camera_info_manager cv_bridge diagnostic_updater endurance_msgs geometry_msgs
+  CATKIN_DEPENDS camera_info_manager cv_bridge diagnostic_updater endurance_common endurance_msgs
+    geometry_msgs
     image_transport nodelet pluginlib rosbag roscpp sensor_msgs
   DEPENDS Boost
 )

@@ -25,6 +25,7 @@
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>
+  <depend>endurance_common</depend>
   <depend>sensor_msgs</depend>
 
   <test_depend>roslaunch</test_depend>

@@ -67,6 +67,15 @@ TEST(CheckRange, NamesTheFieldTheValueAndTheRange) {
   }
 }
 
+TEST(FirstViolation, ReportsTheFirstFieldOutsideItsRange) {
+  using endurance_common::firstViolation;
+  EXPECT_EQ(firstViolation({{"a", 1.0, 0.0, 2.0}, {"b", 0.5, Range::positive(), "m"}}), "");
+  EXPECT_EQ(firstViolation(
+                {{"a", 1.0, 0.0, 2.0}, {"b", 0.0, Range::positive(), "m"}, {"c", -1.0, 0.0, 1.0}},
+                "estimator parameter "),
+            "estimator parameter b = 0 m outside > 0 m");
+}
+
 TEST(ParamReader, ReadsTypedValuesAndNestedPaths) {
   ParamReader r(winchTree());
   EXPECT_DOUBLE_EQ(r.number("max_velocity", 1.0, Range::aboveTo(0.0, 2.0), "m/s"), 0.5);

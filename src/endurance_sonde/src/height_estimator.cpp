@@ -1,5 +1,7 @@
 #include "endurance_sonde/height_estimator.h"
 
+#include "endurance_common/params.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -22,47 +24,34 @@ const char* toString(EstimatorState state) {
 }
 
 std::string validateEstimatorConfig(const EstimatorConfig& c) {
-  struct Check {
-    const char* name;
-    double value;
-    double lo;
-    double hi;
-  };
-  const Check checks[] = {
-      {"pressure_sigma", c.pressure_sigma, 1e-4, 10.0},
-      {"altimeter_sigma", c.altimeter_sigma, 1e-4, 10.0},
-      {"altimeter_sigma_per_m", c.altimeter_sigma_per_m, 0.0, 1.0},
-      {"altimeter_min_range", c.altimeter_min_range, 0.0, 10.0},
-      {"altimeter_max_range", c.altimeter_max_range, c.altimeter_min_range + 1e-3, 1000.0},
-      {"altimeter_offset", c.altimeter_offset, -5.0, 5.0},
-      {"payout_scale_sigma", c.payout_scale_sigma, 0.0, 1.0},
-      {"payout_depth_sigma", c.payout_depth_sigma, 1e-3, 100.0},
-      {"payout_depth_sigma_per_m", c.payout_depth_sigma_per_m, 0.0, 1.0},
-      {"pressure_stale_time", c.pressure_stale_time, 0.01, 100.0},
-      {"sonde_process_sigma", c.sonde_process_sigma, 0.0, 10.0},
-      {"bottom_process_sigma", c.bottom_process_sigma, 0.0, 10.0},
-      {"gate_sigma", c.gate_sigma, 1.0, 100.0},
-      {"gate_floor", c.gate_floor, 0.0, 10.0},
-      {"reacquire_count", static_cast<double>(c.reacquire_count), 2.0, 100.0},
-      {"reacquire_spread", c.reacquire_spread, 1e-3, 10.0},
-      {"reacquire_window", c.reacquire_window, 0.1, 100.0},
-      {"reacquire_min_span", c.reacquire_min_span, 0.0, c.reacquire_window},
-      {"reacquire_min_motion", c.reacquire_min_motion, 0.0, 10.0},
-      {"near_field_range", c.near_field_range, 0.0, 100.0},
-      {"lock_timeout", c.lock_timeout, 0.01, 100.0},
-      {"max_height_sigma", c.max_height_sigma, 0.01, 100.0},
-      {"max_stamp_lag", c.max_stamp_lag, 0.0, 100.0},
-      {"min_submergence", c.min_submergence, -10.0, 100.0},
-  };
-  for (const Check& k : checks) {
-    if (!(std::isfinite(k.value) && k.value >= k.lo && k.value <= k.hi)) {
-      std::ostringstream os;
-      os << "estimator parameter '" << k.name << "' = " << k.value << " outside [" << k.lo << ", "
-         << k.hi << "]";
-      return os.str();
-    }
-  }
-  return "";
+  return endurance_common::firstViolation(
+      {
+          {"pressure_sigma", c.pressure_sigma, 1e-4, 10.0},
+          {"altimeter_sigma", c.altimeter_sigma, 1e-4, 10.0},
+          {"altimeter_sigma_per_m", c.altimeter_sigma_per_m, 0.0, 1.0},
+          {"altimeter_min_range", c.altimeter_min_range, 0.0, 10.0},
+          {"altimeter_max_range", c.altimeter_max_range, c.altimeter_min_range + 1e-3, 1000.0},
+          {"altimeter_offset", c.altimeter_offset, -5.0, 5.0},
+          {"payout_scale_sigma", c.payout_scale_sigma, 0.0, 1.0},
+          {"payout_depth_sigma", c.payout_depth_sigma, 1e-3, 100.0},
+          {"payout_depth_sigma_per_m", c.payout_depth_sigma_per_m, 0.0, 1.0},
+          {"pressure_stale_time", c.pressure_stale_time, 0.01, 100.0},
+          {"sonde_process_sigma", c.sonde_process_sigma, 0.0, 10.0},
+          {"bottom_process_sigma", c.bottom_process_sigma, 0.0, 10.0},
+          {"gate_sigma", c.gate_sigma, 1.0, 100.0},
+          {"gate_floor", c.gate_floor, 0.0, 10.0},
+          {"reacquire_count", static_cast<double>(c.reacquire_count), 2.0, 100.0},
+          {"reacquire_spread", c.reacquire_spread, 1e-3, 10.0},
+          {"reacquire_window", c.reacquire_window, 0.1, 100.0},
+          {"reacquire_min_span", c.reacquire_min_span, 0.0, c.reacquire_window},
+          {"reacquire_min_motion", c.reacquire_min_motion, 0.0, 10.0},
+          {"near_field_range", c.near_field_range, 0.0, 100.0},
+          {"lock_timeout", c.lock_timeout, 0.01, 100.0},
+          {"max_height_sigma", c.max_height_sigma, 0.01, 100.0},
+          {"max_stamp_lag", c.max_stamp_lag, 0.0, 100.0},
+          {"min_submergence", c.min_submergence, -10.0, 100.0},
+      },
+      "estimator parameter ");
 }
 
 HeightEstimator::HeightEstimator(const EstimatorConfig& config) : config_(config) {}

@@ -1,5 +1,7 @@
 #include "endurance_sonde/profiler.h"
 
+#include "endurance_common/params.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -80,59 +82,48 @@ std::string validateProfilerConfig(const ProfilerConfig& c) {
   if (error.empty()) error = validateMotionLimits(c.limits);
   if (error.empty()) error = validateEstimatorConfig(c.estimator);
   if (!error.empty()) return error;
-  struct Check {
-    const char* name;
-    double value;
-    double lo;
-    double hi;
-  };
-  const Check checks[] = {
-      {"max_motor_count_rate", c.max_motor_count_rate, 1.0, 1e9},
-      {"spooler_depth_offset", c.spooler_depth_offset, -5.0, 5.0},
-      {"default_target_height", c.default_target_height, 0.3, 20.0},
-      {"default_descent_speed", c.default_descent_speed, 1e-3, c.limits.max_velocity},
-      {"default_ascent_speed", c.default_ascent_speed, 1e-3, c.limits.max_velocity},
-      {"default_bin_size", c.default_bin_size, 0.01, 5.0},
-      {"cable_reserve", c.cable_reserve, 0.0, c.spool.cable_length},
-      {"min_clearance", c.min_clearance, 0.05, 20.0},
-      {"clearance_sigmas", c.clearance_sigmas, 0.0, 10.0},
-      {"dead_reckoning_speed", c.dead_reckoning_speed, 1e-3, c.limits.max_velocity},
-      {"lost_timeout", c.lost_timeout, 0.0, 3600.0},
-      {"ice_pick_stable_time", c.ice_pick_stable_time, 0.0, 600.0},
-      {"ice_pick_max_depth_rate", c.ice_pick_max_depth_rate, 1e-4, 10.0},
-      {"ice_pick_timeout", c.ice_pick_timeout, 0.1, 3600.0},
-      {"vehicle_timeout", c.vehicle_timeout, 0.01, 60.0},
-      {"arrive_tolerance", c.arrive_tolerance, 1e-3, 1.0},
-      {"settle_time", c.settle_time, 0.0, 600.0},
-      {"imaging_rise", c.imaging_rise, 0.0, 20.0},
-      {"imaging_speed", c.imaging_speed, 1e-3, c.limits.max_velocity},
-      {"image_spacing", c.image_spacing, 1e-3, 10.0},
-      {"led_warmup", c.led_warmup, 0.0, 10.0},
-      {"stow_slow_zone", c.stow_slow_zone, 0.0, 20.0},
-      {"stow_speed", c.stow_speed, 1e-3, c.limits.max_velocity},
-      {"stow_tolerance", c.stow_tolerance, 1e-3, 1.0},
-      {"position_gain", c.position_gain, 0.0, 100.0},
-      {"max_following_error", c.max_following_error, 1e-3, 10.0},
-      {"stall_time", c.stall_time, 0.0, 60.0},
-      {"stall_retry_delay", c.stall_retry_delay, 0.0, 600.0},
-      {"motor_torque_constant", c.motor_torque_constant, 1e-6, 100.0},
-      {"current_sign", c.current_sign, -1.0, 1.0},
-      {"sonde_wet_weight", c.sonde_wet_weight, 0.1, 1e4},
-      {"slack_fraction", c.slack_fraction, 0.0, 1.0},
-      {"overload_factor", c.overload_factor, 1.0, 100.0},
-      {"tension_filter_time", c.tension_filter_time, 0.0, 60.0},
-      {"slack_time", c.slack_time, 0.0, 60.0},
-      {"slack_min_payout", c.slack_min_payout, 0.0, c.spool.cable_length},
-      {"max_cast_time", c.max_cast_time, 1.0, 86400.0},
-  };
-  for (const Check& k : checks) {
-    if (!(std::isfinite(k.value) && k.value >= k.lo && k.value <= k.hi)) {
-      std::ostringstream os;
-      os << "profiler parameter '" << k.name << "' = " << k.value << " outside [" << k.lo << ", "
-         << k.hi << "]";
-      return os.str();
-    }
-  }
+  error = endurance_common::firstViolation(
+      {
+          {"max_motor_count_rate", c.max_motor_count_rate, 1.0, 1e9},
+          {"spooler_depth_offset", c.spooler_depth_offset, -5.0, 5.0},
+          {"default_target_height", c.default_target_height, 0.3, 20.0},
+          {"default_descent_speed", c.default_descent_speed, 1e-3, c.limits.max_velocity},
+          {"default_ascent_speed", c.default_ascent_speed, 1e-3, c.limits.max_velocity},
+          {"default_bin_size", c.default_bin_size, 0.01, 5.0},
+          {"cable_reserve", c.cable_reserve, 0.0, c.spool.cable_length},
+          {"min_clearance", c.min_clearance, 0.05, 20.0},
+          {"clearance_sigmas", c.clearance_sigmas, 0.0, 10.0},
+          {"dead_reckoning_speed", c.dead_reckoning_speed, 1e-3, c.limits.max_velocity},
+          {"lost_timeout", c.lost_timeout, 0.0, 3600.0},
+          {"ice_pick_stable_time", c.ice_pick_stable_time, 0.0, 600.0},
+          {"ice_pick_max_depth_rate", c.ice_pick_max_depth_rate, 1e-4, 10.0},
+          {"ice_pick_timeout", c.ice_pick_timeout, 0.1, 3600.0},
+          {"vehicle_timeout", c.vehicle_timeout, 0.01, 60.0},
+          {"arrive_tolerance", c.arrive_tolerance, 1e-3, 1.0},
+          {"settle_time", c.settle_time, 0.0, 600.0},
+          {"imaging_rise", c.imaging_rise, 0.0, 20.0},
+          {"imaging_speed", c.imaging_speed, 1e-3, c.limits.max_velocity},
+          {"image_spacing", c.image_spacing, 1e-3, 10.0},
+          {"led_warmup", c.led_warmup, 0.0, 10.0},
+          {"stow_slow_zone", c.stow_slow_zone, 0.0, 20.0},
+          {"stow_speed", c.stow_speed, 1e-3, c.limits.max_velocity},
+          {"stow_tolerance", c.stow_tolerance, 1e-3, 1.0},
+          {"position_gain", c.position_gain, 0.0, 100.0},
+          {"max_following_error", c.max_following_error, 1e-3, 10.0},
+          {"stall_time", c.stall_time, 0.0, 60.0},
+          {"stall_retry_delay", c.stall_retry_delay, 0.0, 600.0},
+          {"motor_torque_constant", c.motor_torque_constant, 1e-6, 100.0},
+          {"current_sign", c.current_sign, -1.0, 1.0},
+          {"sonde_wet_weight", c.sonde_wet_weight, 0.1, 1e4},
+          {"slack_fraction", c.slack_fraction, 0.0, 1.0},
+          {"overload_factor", c.overload_factor, 1.0, 100.0},
+          {"tension_filter_time", c.tension_filter_time, 0.0, 60.0},
+          {"slack_time", c.slack_time, 0.0, 60.0},
+          {"slack_min_payout", c.slack_min_payout, 0.0, c.spool.cable_length},
+          {"max_cast_time", c.max_cast_time, 1.0, 86400.0},
+      },
+      "profiler parameter ");
+  if (!error.empty()) return error;
   if (std::fabs(c.current_sign) != 1.0) return "profiler parameter 'current_sign' must be +1 or -1";
   return "";
 }

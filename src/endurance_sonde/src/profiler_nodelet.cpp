@@ -5,14 +5,20 @@
 
 #include <memory>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_sonde/profiler_ros.h"
 
 namespace endurance_sonde {
 class ProfilerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    profiler_ =
-        std::make_unique<ProfilerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName());
+    try {
+      profiler_ =
+          std::make_unique<ProfilerRos>(getMTNodeHandle(), getMTPrivateNodeHandle(), getName());
+    } catch (const std::exception& e) {
+      // The loader process exits non-zero: roslaunch's respawn / required act on it.
+      endurance_common::failStartup(getName(), "sonde profiler", e);
+    }
   }
 
   std::unique_ptr<ProfilerRos> profiler_;

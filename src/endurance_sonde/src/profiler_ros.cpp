@@ -1,5 +1,7 @@
 #include "endurance_sonde/profiler_ros.h"
 
+#include "endurance_common/ros_params.h"
+
 #include <endurance_msgs/BinnedProfile.h>
 #include <endurance_msgs/SpoolerCommand.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -52,18 +54,12 @@ class SafeStopGuard {
 
 ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : name_(name) {
+  endurance_common::ParamReader params = endurance_common::privateParams(pnh);
   ProfilerConfig config;
-  std::string error;
-  if (!loadParameters(pnh, &config, &error)) {
-    ROS_FATAL_STREAM(name_ << ": " << error << "; the profiler is not started");
-    return;
-  }
-  try {
-    profiler_ = std::make_unique<Profiler>(config);
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM(name_ << ": " << e.what() << "; the profiler is not started");
-    return;
-  }
+  loadParameters(params, &config);  // throws naming the parameter and its range
+  profiler_ = std::make_unique<Profiler>(config);
+  endurance_common::warnUnread(params, name_);
+  publishFixedFrames();
   command_pub_ = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 10);
   led_pub_ = nh.advertise<std_msgs::Bool>("sonde/led", 1, true);
   trigger_pub_ = nh.advertise<std_msgs::Header>("sonde/image_trigger", 10);
@@ -105,26 +101,31 @@ ProfilerRos::~ProfilerRos() {
   }
 }
 
-bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::string* error) {
-  auto d = [&](const char* name, double* value) { pnh.param(name, *value, *value); };
-  pnh.param("spooler_frame", spooler_frame_, spooler_frame_);
-  pnh.param("sonde_frame", sonde_frame_, sonde_frame_);
-  pnh.param("altimeter_frame", altimeter_frame_, altimeter_frame_);
-  pnh.param("camera_frame", camera_frame_, camera_frame_);
-  pnh.param("map_frame", map_frame_, map_frame_);
-  d("control_rate", &control_rate_);
-  d("spooler_timeout", &spooler_timeout_);
-  d("odom_timeout", &odom_timeout_);
-  d("ice_pick_max_vertical_speed", &ice_pick_max_vertical_speed_);
-  d("ice_pick_max_horizontal_speed", &ice_pick_max_horizontal_speed_);
-  d("dvl_depth_offset", &dvl_depth_offset_);
-  d("dvl_timeout", &dvl_timeout_);
-  d("prior_sigma", &prior_sigma_);
-  d("known_bottom_depth", &known_bottom_depth_);
-  d("known_bottom_sigma", &known_bottom_sigma_);
-  d("manual_timeout", &manual_timeout_);
-  // Spool, limits, profiler and estimator parameters carry the names of the config fields, so
-  // the validation messages name the parameter to fix.
+void ProfilerRos::loadParameters(endurance_common::ParamReader& params, ProfilerConfig* c) {
+  using endurance_common::Range;
+  spooler_frame_ = params.frame("spooler_frame", spooler_frame_);
+  sonde_frame_ = params.frame("sonde_frame", sonde_frame_);
+  altimeter_frame_ = params.frame("altimeter_frame", altimeter_frame_);
+  camera_frame_ = params.frame("camera_frame", camera_frame_);
+  map_frame_ = params.frame("map_frame", map_frame_);
+  control_rate_ = params.number("control_rate", control_rate_, 1.0, 200.0, "Hz");
+  spooler_timeout_ = params.number("spooler_timeout", spooler_timeout_, 0.05, 10.0, "s");
+  odom_timeout_ = params.number("odom_timeout", odom_timeout_, 0.05, 60.0, "s");
+  ice_pick_max_vertical_speed_ =
+      params.number("ice_pick_max_vertical_speed", ice_pick_max_vertical_speed_, 1e-3, 1.0, "m/s");
+  ice_pick_max_horizontal_speed_ = params.number("ice_pick_max_horizontal_speed",
+                                                 ice_pick_max_horizontal_speed_, 1e-3, 1.0, "m/s");
+  dvl_depth_offset_ = params.number("dvl_depth_offset", dvl_depth_offset_, -5.0, 5.0, "m");
+  dvl_timeout_ = params.number("dvl_timeout", dvl_timeout_, 0.1, 600.0, "s");
+  prior_sigma_ = params.number("prior_sigma", prior_sigma_, 0.01, 10.0, "m");
+  known_bottom_depth_ = params.number("known_bottom_depth", known_bottom_depth_, -1.0, 2000.0, "m");
+  known_bottom_sigma_ = params.number("known_bottom_sigma", known_bottom_sigma_, 0.01, 10.0, "m");
+  manual_timeout_ = params.number("manual_timeout", manual_timeout_, 1.0, 3600.0, "s");
+  // Spool, limits, profiler and estimator parameters carry the names of the config fields; their
+  // ranges are the core's (validateProfilerConfig), so the message names the parameter to fix.
+  auto d = [&](const char* name, double* value) {
+    *value = params.number(name, *value, Range::any());
+  };
   d("drum_radius", &c->spool.drum_radius);
   d("cable_diameter", &c->spool.cable_diameter);
   c->spool.layer_pitch = c->spool.cable_diameter;
@@ -174,53 +175,27 @@ bool ProfilerRos::loadParameters(ros::NodeHandle& pnh, ProfilerConfig* c, std::s
   d("max_height_sigma", &c->estimator.max_height_sigma);
   c->ice_pick_max_depth_rate = ice_pick_max_vertical_speed_;
   c->vehicle_timeout = odom_timeout_;
+  const std::string error = validateProfilerConfig(*c);
+  if (!error.empty()) throw std::invalid_argument("invalid parameter: " + error);
+}
 
-  struct Check {
-    const char* name;
-    double value;
-    double lo;
-    double hi;
-  };
-  const Check checks[] = {
-      {"control_rate", control_rate_, 1.0, 200.0},
-      {"spooler_timeout", spooler_timeout_, 0.05, 10.0},
-      {"odom_timeout", odom_timeout_, 0.05, 60.0},
-      {"ice_pick_max_vertical_speed", ice_pick_max_vertical_speed_, 1e-3, 1.0},
-      {"ice_pick_max_horizontal_speed", ice_pick_max_horizontal_speed_, 1e-3, 1.0},
-      {"dvl_depth_offset", dvl_depth_offset_, -5.0, 5.0},
-      {"dvl_timeout", dvl_timeout_, 0.1, 600.0},
-      {"prior_sigma", prior_sigma_, 0.01, 10.0},
-      {"known_bottom_depth", known_bottom_depth_, -1.0, 2000.0},
-      {"known_bottom_sigma", known_bottom_sigma_, 0.01, 10.0},
-      {"manual_timeout", manual_timeout_, 1.0, 3600.0},
-  };
-  for (const Check& k : checks) {
-    if (!(std::isfinite(k.value) && k.value >= k.lo && k.value <= k.hi)) {
-      std::ostringstream os;
-      os << "parameter '~" << k.name << "' = " << k.value << " outside [" << k.lo << ", " << k.hi
-         << "]";
-      *error = os.str();
-      return false;
-    }
-  }
-  for (const std::string* frame :
-       {&spooler_frame_, &sonde_frame_, &altimeter_frame_, &camera_frame_, &map_frame_}) {
-    if (frame->empty() || frame->front() == '/') {
-      *error =
-          "frame parameters (spooler_frame, sonde_frame, altimeter_frame, camera_frame, "
-          "map_frame) must be "
-          "non-empty and "
-          "without a leading '/', got '" +
-          *frame + "'";
-      return false;
-    }
-  }
-  *error = validateProfilerConfig(*c);
-  if (!error->empty()) {
-    *error = "invalid parameter: " + *error;
-    return false;
-  }
-  return true;
+void ProfilerRos::publishFixedFrames() {
+  // The altimeter face, looking down (x axis down, as sensor_msgs/Range expects its beam), and
+  // the bottom camera beside it (optical axis z down, image x forward): fixed on the sonde, so
+  // published once as static transforms.
+  geometry_msgs::TransformStamped alt;
+  alt.header.stamp = ros::Time::now();
+  alt.header.frame_id = sonde_frame_;
+  alt.child_frame_id = altimeter_frame_;
+  alt.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
+  alt.transform.rotation.y = std::sqrt(0.5);  // +90 deg about y: x -> -z
+  alt.transform.rotation.w = std::sqrt(0.5);
+  geometry_msgs::TransformStamped cam;
+  cam.header = alt.header;
+  cam.child_frame_id = camera_frame_;
+  cam.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
+  cam.transform.rotation.x = 1.0;  // 180 deg about x: z -> -z, y -> -y
+  static_tf_.sendTransform({alt, cam});
 }
 
 void ProfilerRos::spoolerCb(const endurance_msgs::SpoolerState::ConstPtr& msg) {
@@ -389,21 +364,12 @@ void ProfilerRos::publishGeometry(const ros::Time& now) {
   tf.child_frame_id = sonde_frame_;
   tf.transform.translation.z = -drop;
   tf.transform.rotation.w = 1.0;
-  // The altimeter face, looking down (x axis down, as sensor_msgs/Range expects its beam).
-  geometry_msgs::TransformStamped alt;
-  alt.header.stamp = now;
-  alt.header.frame_id = sonde_frame_;
-  alt.child_frame_id = altimeter_frame_;
-  alt.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
-  alt.transform.rotation.y = std::sqrt(0.5);  // +90 deg about y: x -> -z
-  alt.transform.rotation.w = std::sqrt(0.5);
-  // The bottom camera beside the altimeter face, optical axis (z) down, image x forward.
-  geometry_msgs::TransformStamped cam;
-  cam.header = alt.header;
-  cam.child_frame_id = camera_frame_;
-  cam.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
-  cam.transform.rotation.x = 1.0;  // 180 deg about x: z -> -z, y -> -y
-  tf_.sendTransform({tf, alt, cam});
+  // One transform per stamp: the control loop and the idle timer may both run at one sim-time
+  // instant, and a repeated stamp makes every tf listener warn (TF_REPEATED_DATA).
+  if (now > last_geometry_stamp_) {
+    tf_.sendTransform(tf);
+    last_geometry_stamp_ = now;
+  }
 
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker cable;

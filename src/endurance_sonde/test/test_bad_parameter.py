@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""A profiler started with an invalid parameter must not start its action server and must say,
-as a fatal log message, which parameter is wrong and its allowed range. The nodelet is loaded
-from here, after the log subscription exists, so its one fatal message cannot be missed."""
+"""A profiler started with an invalid parameter must not start its action server, must say, as a
+fatal log message, which parameter is wrong and its allowed range, and its loader process must
+exit non-zero (so that roslaunch's respawn / required act). The nodelet is loaded from here,
+after the log subscription exists, so its one fatal message cannot be missed."""
 import subprocess
 import unittest
 
@@ -29,9 +30,16 @@ class TestBadParameter(unittest.TestCase):
             self.assertIn("outside", fatal[0].msg)
             topics = [t for t, _ in rospy.get_published_topics()]
             self.assertNotIn("/profile/status", topics)
+            # The loader exits on its own, non-zero (bounded wait: a hang guard, not a timing).
+            deadline = rospy.Time.now() + rospy.Duration(30.0)
+            while loader.poll() is None and rospy.Time.now() < deadline:
+                rospy.sleep(0.2)
+            self.assertIsNotNone(loader.poll(), "the loader is still running")
+            self.assertNotEqual(loader.returncode, 0)
         finally:
-            loader.terminate()
-            loader.wait()
+            if loader.poll() is None:
+                loader.terminate()
+                loader.wait()
 
 
 if __name__ == "__main__":

@@ -91,6 +91,32 @@ inline double checkRange(const std::string& field, double value, double lo, doub
   return checkRange(field, value, Range::closed(lo, hi), unit);
 }
 
+/// One number of a config with its field name and allowed interval, for firstViolation().
+struct FieldCheck {
+  FieldCheck(std::string f, double v, double lo, double hi, std::string u = "")
+      : field(std::move(f)), value(v), range(Range::closed(lo, hi)), unit(std::move(u)) {}
+  FieldCheck(std::string f, double v, const Range& r, std::string u = "")
+      : field(std::move(f)), value(v), range(r), unit(std::move(u)) {}
+  std::string field;
+  double value;
+  Range range;
+  std::string unit;
+};
+
+/// The message of the first check that fails, "<prefix><field> = <value> outside <range>", or ""
+/// when all pass. For validate()s that report an error as a string rather than throw.
+inline std::string firstViolation(const std::vector<FieldCheck>& checks,
+                                  const std::string& prefix = "") {
+  for (const FieldCheck& c : checks) {
+    try {
+      checkRange(prefix + c.field, c.value, c.range, c.unit);
+    } catch (const ParamError& e) {
+      return e.what();
+    }
+  }
+  return "";
+}
+
 /// A tree of parameter values as the ROS parameter server or a YAML file holds them.
 class ParamValue {
  public:

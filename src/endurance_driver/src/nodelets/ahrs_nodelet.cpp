@@ -9,19 +9,17 @@
 
 namespace endurance_driver {
 
-class AhrsNodelet : public DriverNodelet {
+class AhrsDevice : public DriverNodelet {
  public:
-  ~AhrsNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "mip"; }
   std::string defaultFrameId() const override { return "imu_link"; }
   double defaultExpectedRate() const override { return 100.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    orientation_var_ = std::pow(checkedParam(pnh, "orientation_stddev", 0.01, 0.0, 10.0), 2);
-    gyro_var_ = std::pow(checkedParam(pnh, "gyro_stddev", 0.002, 0.0, 10.0), 2);
-    accel_var_ = std::pow(checkedParam(pnh, "accel_stddev", 0.02, 0.0, 100.0), 2);
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    orientation_var_ = std::pow(params.number("orientation_stddev", 0.01, 0.0, 10.0, "rad"), 2);
+    gyro_var_ = std::pow(params.number("gyro_stddev", 0.002, 0.0, 10.0, "rad/s"), 2);
+    accel_var_ = std::pow(params.number("accel_stddev", 0.02, 0.0, 100.0, "m/s^2"), 2);
     pub_ = nh.advertise<sensor_msgs::Imu>("imu/data", 100);
   }
 
@@ -56,6 +54,9 @@ class AhrsNodelet : public DriverNodelet {
   double gyro_var_ = 0.0;         // [(rad/s)^2]
   double accel_var_ = 0.0;        // [(m/s^2)^2]
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/ahrs).
+using AhrsNodelet = DriverPlugin<AhrsDevice>;
 
 }  // namespace endurance_driver
 

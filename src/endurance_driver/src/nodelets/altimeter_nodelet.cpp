@@ -10,19 +10,17 @@
 
 namespace endurance_driver {
 
-class AltimeterNodelet : public DriverNodelet {
+class AltimeterDevice : public DriverNodelet {
  public:
-  ~AltimeterNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "pa500"; }
   std::string defaultFrameId() const override { return "sonde_link"; }
   double defaultExpectedRate() const override { return 10.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    min_range_ = checkedParam(pnh, "min_range", 0.1, 0.0, 100.0);
-    max_range_ = checkedParam(pnh, "max_range", 50.0, min_range_ + 1e-3, 999.999);
-    fov_ = checkedParam(pnh, "field_of_view", 0.105, 0.0, M_PI);  // [rad] PA500: 6 deg conical
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    min_range_ = params.number("min_range", 0.1, 0.0, 100.0, "m");
+    max_range_ = params.number("max_range", 50.0, min_range_ + 1e-3, 999.999, "m");
+    fov_ = params.number("field_of_view", 0.105, 0.0, M_PI, "rad");  // [rad] PA500: 6 deg conical
     parser_ = std::make_unique<protocol::pa500::Pa500Parser>(min_range_, max_range_);
     pub_ = nh.advertise<sensor_msgs::Range>("sonde/altimeter", 20);
   }
@@ -59,6 +57,9 @@ class AltimeterNodelet : public DriverNodelet {
   double max_range_ = 50.0;  // [m]
   double fov_ = 0.105;       // [rad]
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/altimeter).
+using AltimeterNodelet = DriverPlugin<AltimeterDevice>;
 
 }  // namespace endurance_driver
 

@@ -23,8 +23,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "endurance_common/params.h"
+#include "endurance_common/ros_params.h"
 #include "endurance_driver/camera_source.h"
-#include "endurance_driver/nodelets/driver_nodelet.h"
 
 namespace endurance_driver {
 
@@ -41,27 +42,26 @@ class CameraNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh);
+    std::string ns;
     try {
-      std::string source;
-      pnh.param<std::string>("source", source, "");
-      source_ = classifyVideoSource(source);
-      pnh.param<std::string>("frame_id", frame_id_, "camera_up_optical_frame");
-      pnh.param<std::string>("camera_name", camera_name_, "camera_up");
-      pnh.param<std::string>("camera_info_url", info_url_, "");
-      width_ = static_cast<int>(checkedParam(pnh, "width", 0, 0, 8192));
-      height_ = static_cast<int>(checkedParam(pnh, "height", 0, 0, 8192));
-      fps_ = checkedParam(pnh, "fps", 0.0, 0.0, 240.0);
-      latency_ = checkedParam(pnh, "latency", 0.0, 0.0, 10.0);
-      const double rate = checkedParam(pnh, "expected_rate", 30.0, 0.1, 240.0);
+      source_ = classifyVideoSource(params.text("source", ""));
+      frame_id_ = params.frame("frame_id", "camera_up_optical_frame");
+      camera_name_ = params.text("camera_name", "camera_up");
+      info_url_ = params.text("camera_info_url", "");
+      width_ = static_cast<int>(params.integer("width", 0, 0, 8192));
+      height_ = static_cast<int>(params.integer("height", 0, 0, 8192));
+      fps_ = params.number("fps", 0.0, 0.0, 240.0, "Hz");
+      latency_ = params.number("latency", 0.0, 0.0, 10.0, "s");
+      const double rate = params.number("expected_rate", 30.0, 0.1, 240.0, "Hz");
       min_rate_ = 0.8 * rate;
       max_rate_ = 1.2 * rate;
-      pnh.param("loop", loop_, true);
+      loop_ = params.flag("loop", true);
+      ns = params.text("topic_ns", "camera_up");
     } catch (const std::exception& e) {
-      NODELET_FATAL("%s: %s", getName().c_str(), e.what());
-      throw;
+      endurance_common::failStartup(getName(), "camera " + camera_name_, e);
     }
-    std::string ns;
-    pnh.param<std::string>("topic_ns", ns, "camera_up");
+    endurance_common::warnUnread(params, getName());
     ros::NodeHandle cam_nh(nh, ns);
     info_manager_ =
         std::make_unique<camera_info_manager::CameraInfoManager>(cam_nh, camera_name_, info_url_);

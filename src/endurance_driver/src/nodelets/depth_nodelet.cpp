@@ -13,35 +13,31 @@
 
 namespace endurance_driver {
 
-class DepthNodelet : public DriverNodelet {
+class DepthDevice : public DriverNodelet {
  public:
-  ~DepthNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "paro"; }
   std::string defaultFrameId() const override { return "depth_fwd_link"; }
   double defaultExpectedRate() const override { return 10.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    std::string unit_name;
-    pnh.param<std::string>("unit", unit_name, "psi");
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    const std::string unit_name = params.text("unit", "psi");
     const auto unit = protocol::paro::unitFromName(unit_name);
     if (!unit) {
       throw std::invalid_argument(
           "parameter ~unit = '" + unit_name +
           "' (allowed: psi, hPa, mbar, bar, kPa, MPa, inHg, mmHg, mH2O, Pa)");
     }
-    address_ = static_cast<int>(checkedParam(pnh, "address", 1, 1, 98));
+    address_ = static_cast<int>(params.integer("address", 1, 1, 98));
     parser_ = std::make_unique<protocol::paro::ParoParser>(*unit, address_);
-    atmospheric_ = checkedParam(pnh, "atmospheric_pressure", 101325.0, 50000.0, 120000.0);
-    density_ = checkedParam(pnh, "water_density", 1000.0, 900.0, 1100.0);
-    gravity_ = checkedParam(pnh, "gravity", 9.81, 9.7, 9.9);
-    const double sigma_p = checkedParam(pnh, "pressure_stddev", 60.0, 0.0, 1e5);  // [Pa] ~6 mm
+    atmospheric_ = params.number("atmospheric_pressure", 101325.0, 50000.0, 120000.0, "Pa");
+    density_ = params.number("water_density", 1000.0, 900.0, 1100.0, "kg/m^3");
+    gravity_ = params.number("gravity", 9.81, 9.7, 9.9, "m/s^2");
+    const double sigma_p = params.number("pressure_stddev", 60.0, 0.0, 1e5, "Pa");  // [Pa] ~6 mm
     pressure_var_ = sigma_p * sigma_p;
-    pnh.param<std::string>("world_frame", world_frame_, "map");
-    pnh.param<bool>("start_continuous", start_continuous_, true);
-    std::string ns;
-    pnh.param<std::string>("topic_ns", ns, "depth");
+    world_frame_ = params.frame("world_frame", "map");
+    start_continuous_ = params.flag("start_continuous", true);
+    const std::string ns = params.text("topic_ns", "depth");
     pressure_pub_ = nh.advertise<sensor_msgs::FluidPressure>(ns + "/pressure", 20);
     depth_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>(ns + "/depth", 20);
   }
@@ -90,6 +86,9 @@ class DepthNodelet : public DriverNodelet {
   std::string world_frame_;
   bool start_continuous_ = true;
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/depth).
+using DepthNodelet = DriverPlugin<DepthDevice>;
 
 }  // namespace endurance_driver
 

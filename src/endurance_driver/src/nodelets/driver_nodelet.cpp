@@ -1,23 +1,13 @@
 #include "endurance_driver/nodelets/driver_nodelet.h"
 
+#include "endurance_common/ros_params.h"
+
 #include <cmath>
 
 #include <sstream>
 #include <stdexcept>
 
 namespace endurance_driver {
-
-double checkedParam(ros::NodeHandle& pnh, const std::string& name, double fallback, double lo,
-                    double hi) {
-  double v = fallback;
-  pnh.param(name, v, fallback);
-  if (!(v >= lo && v <= hi)) {
-    std::ostringstream msg;
-    msg << "parameter ~" << name << " = " << v << " out of range [" << lo << ", " << hi << "]";
-    throw std::invalid_argument(msg.str());
-  }
-  return v;
-}
 
 DriverNodelet::~DriverNodelet() { stopWorker(); }
 
@@ -32,39 +22,44 @@ void DriverNodelet::stopWorker() {
 void DriverNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
+  endurance_common::ParamReader params = endurance_common::privateParams(pnh);
+  using endurance_common::Range;
   std::string raw_input;
-  pnh.param<std::string>("raw_input_topic", raw_input, "");
   try {
+    raw_input = params.text("raw_input_topic", "");
     if (!raw_input.empty()) {
       uri_ = "file:///dev/null";  // placeholder: no device in reparse mode
-    } else if (!pnh.getParam("uri", uri_)) {
-      throw std::invalid_argument(
-          "parameter ~uri is required (serial://, tcp://, udp://, file://)");
+      params.markRead("uri");     // a vehicle's port may still be loaded beside the reparse
+    } else {
+      uri_ = params.requiredText("uri", "a device address: serial://, tcp://, udp:// or file://");
     }
     transport_ = transport::makeTransport(uri_);
     // Default: the nodelet's base name ("/vehicle/dvl" -> "dvl").
     const std::string& full = getName();
-    pnh.param<std::string>("device_name", device_name_, full.substr(full.rfind('/') + 1));
+    device_name_ = params.text("device_name", full.substr(full.rfind('/') + 1));
     if (device_name_.empty() || device_name_.find('/') != std::string::npos) {
-      throw std::invalid_argument("parameter ~device_name = '" + device_name_ +
-                                  "' must be a non-empty name without '/'");
+      throw endurance_common::ParamError(
+          "~device_name",
+          "~device_name = '" + device_name_ + "' must be a non-empty name without '/'");
     }
-    pnh.param<std::string>("frame_id", frame_id_, defaultFrameId());
-    latency_ = checkedParam(pnh, "latency", 0.0, 0.0, 10.0);
-    pnh.param("use_instrument_time", use_instrument_time_, false);
-    clock_ =
-        std::make_unique<ClockMapper>(checkedParam(pnh, "clock_window", 10.0, 0.1, 3600.0),
-                                      checkedParam(pnh, "clock_reset_threshold", 1.0, 1e-3, 1e6));
-    const double rate = checkedParam(pnh, "expected_rate", defaultExpectedRate(), 1e-3, 1e4);
-    max_age_ = checkedParam(pnh, "max_age", 3.0 / rate, 1e-3, 3600.0);
-    read_timeout_ = checkedParam(pnh, "read_timeout", 0.02, 1e-3, 1.0);
+    frame_id_ = params.frame("frame_id", defaultFrameId());
+    latency_ = params.number("latency", 0.0, 0.0, 10.0, "s");
+    use_instrument_time_ = params.flag("use_instrument_time", false);
+    const double window = params.number("clock_window", 10.0, 0.1, 3600.0, "s");
+    const double jump = params.number("clock_reset_threshold", 1.0, 1e-3, 1e6, "s");
+    clock_ = std::make_unique<ClockMapper>(window, jump);
+    const double rate =
+        params.number("expected_rate", defaultExpectedRate(), Range::closed(1e-3, 1e4), "Hz");
+    max_age_ = params.number("max_age", 3.0 / rate, 1e-3, 3600.0, "s");
+    read_timeout_ = params.number("read_timeout", 0.02, 1e-3, 1.0, "s");
     min_rate_ = rate * 0.8;
     max_rate_ = rate * 1.2;
-    configure(nh, pnh);
+    configure(nh, params);
   } catch (const std::exception& e) {
-    NODELET_FATAL("%s: %s", getName().c_str(), e.what());
-    throw;
+    endurance_common::failStartup(getName(),
+                                  device_name_.empty() ? uri_ : device_name_ + " " + uri_, e);
   }
+  endurance_common::warnUnread(params, getName());
   updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
   updater_->setHardwareID(device_name_ + " " + uri_);
   freq_ = std::make_unique<diagnostic_updater::FrequencyStatus>(

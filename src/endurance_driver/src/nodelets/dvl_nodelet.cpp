@@ -15,18 +15,16 @@
 
 namespace endurance_driver {
 
-class DvlNodelet : public DriverNodelet {
+class DvlDevice : public DriverNodelet {
  public:
-  ~DvlNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "pd0"; }
   std::string defaultFrameId() const override { return "dvl_link"; }
   double defaultExpectedRate() const override { return 5.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    velocity_var_ = std::pow(checkedParam(pnh, "velocity_stddev", 0.01, 1e-6, 10.0), 2);
-    beam_angle_ = checkedParam(pnh, "beam_angle", 30.0, 0.0, 45.0) * M_PI / 180.0;
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    velocity_var_ = std::pow(params.number("velocity_stddev", 0.01, 1e-6, 10.0, "m/s"), 2);
+    beam_angle_ = params.number("beam_angle", 30.0, 0.0, 45.0, "deg") * M_PI / 180.0;
     dvl_pub_ = nh.advertise<endurance_msgs::Dvl>("dvl/data", 20);
     twist_pub_ = nh.advertise<geometry_msgs::TwistWithCovarianceStamped>("dvl/twist", 20);
   }
@@ -67,6 +65,9 @@ class DvlNodelet : public DriverNodelet {
   double velocity_var_ = 1e-4;  // [(m/s)^2]
   double beam_angle_ = 0.5;     // [rad] fallback when the ensemble does not say
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/dvl).
+using DvlNodelet = DriverPlugin<DvlDevice>;
 
 }  // namespace endurance_driver
 

@@ -11,22 +11,19 @@
 
 namespace endurance_driver {
 
-class SondeNodelet : public DriverNodelet {
+class SondeDevice : public DriverNodelet {
  public:
-  ~SondeNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "sonde"; }
   std::string defaultFrameId() const override { return "sonde_link"; }
   double defaultExpectedRate() const override { return 10.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    std::string columns;
-    pnh.param<std::string>("columns", columns,
-                           "unix_time,depth:m,conductivity:S/m,temperature:degC,pressure:Pa,ph,"
-                           "orp:V,chlorophyll,turbidity,cdom,ambient_light");
-    std::string delimiter;
-    pnh.param<std::string>("delimiter", delimiter, ",");
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    const std::string columns =
+        params.text("columns",
+                    "unix_time,depth:m,conductivity:S/m,temperature:degC,pressure:Pa,ph,"
+                    "orp:V,chlorophyll,turbidity,cdom,ambient_light");
+    const std::string delimiter = params.text("delimiter", ",");
     if (delimiter.size() != 1) {
       throw std::invalid_argument("parameter ~delimiter must be one character (' ' = blanks)");
     }
@@ -36,8 +33,8 @@ class SondeNodelet : public DriverNodelet {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("parameter ~columns: ") + e.what());
     }
-    atmospheric_ = checkedParam(pnh, "atmospheric_pressure", 101325.0, 50000.0, 120000.0);
-    density_ = checkedParam(pnh, "water_density", 1000.0, 900.0, 1100.0);
+    atmospheric_ = params.number("atmospheric_pressure", 101325.0, 50000.0, 120000.0, "Pa");
+    density_ = params.number("water_density", 1000.0, 900.0, 1100.0, "kg/m^3");
     pub_ = nh.advertise<endurance_msgs::SondeSample>("sonde/sample", 100);
   }
 
@@ -80,6 +77,9 @@ class SondeNodelet : public DriverNodelet {
   double atmospheric_ = 101325.0;  // [Pa]
   double density_ = 1000.0;        // [kg/m^3]
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/sonde).
+using SondeNodelet = DriverPlugin<SondeDevice>;
 
 }  // namespace endurance_driver
 

@@ -21,32 +21,30 @@ namespace endurance_driver {
 
 namespace copley = protocol::copley;
 
-class SpoolerNodelet : public DriverNodelet {
+class SpoolerDevice : public DriverNodelet {
  public:
-  ~SpoolerNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "copley"; }
   std::string defaultFrameId() const override { return "spooler_link"; }
   double defaultExpectedRate() const override { return 10.0; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    counts_per_meter_ = checkedParam(pnh, "counts_per_meter", 100000.0, 1.0, 1e9);
-    double sign = checkedParam(pnh, "payout_sign", 1.0, -1.0, 1.0);
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    counts_per_meter_ = params.number("counts_per_meter", 100000.0, 1.0, 1e9, "counts/m");
+    double sign = params.number("payout_sign", 1.0, -1.0, 1.0);
     if (sign == 0.0) {
       throw std::invalid_argument("parameter ~payout_sign must be +1 or -1");
     }
     sign_ = sign > 0 ? 1.0 : -1.0;
-    const double poll_period = 1.0 / checkedParam(pnh, "poll_rate", 10.0, 0.1, 100.0);
-    const double reply_timeout = checkedParam(pnh, "reply_timeout", 0.5, 0.01, 10.0);
-    default_rate_ = checkedParam(pnh, "default_max_rate", 0.2, 1e-3, 5.0);
-    default_accel_ = checkedParam(pnh, "default_max_accel", 0.1, 1e-3, 10.0);
-    max_payout_ = checkedParam(pnh, "max_payout", 40.0, 0.0, 1000.0);
-    stow_tolerance_ = checkedParam(pnh, "stow_tolerance", 0.02, 0.0, 1.0);
-    node_ = static_cast<int>(checkedParam(pnh, "node_id", -1, -1, 127));
+    const double poll_period = 1.0 / params.number("poll_rate", 10.0, 0.1, 100.0, "Hz");
+    const double reply_timeout = params.number("reply_timeout", 0.5, 0.01, 10.0, "s");
+    default_rate_ = params.number("default_max_rate", 0.2, 1e-3, 5.0, "m/s");
+    default_accel_ = params.number("default_max_accel", 0.1, 1e-3, 10.0, "m/s^2");
+    max_payout_ = params.number("max_payout", 40.0, 0.0, 1000.0, "m");
+    stow_tolerance_ = params.number("stow_tolerance", 0.02, 0.0, 1.0, "m");
+    node_ = static_cast<int>(params.integer("node_id", -1, -1, 127));
     scheduler_ = std::make_unique<CopleyScheduler>(poll_period, reply_timeout, node_);
     state_pub_ = nh.advertise<endurance_msgs::SpoolerState>("spooler/state", 20);
-    command_sub_ = nh.subscribe("spooler/command", 10, &SpoolerNodelet::commandCb, this);
+    command_sub_ = nh.subscribe("spooler/command", 10, &SpoolerDevice::commandCb, this);
   }
 
   void handleBytes(const std::uint8_t* data, std::size_t n, const ros::Time& arrival) override {
@@ -217,6 +215,9 @@ class SpoolerNodelet : public DriverNodelet {
   std::uint64_t drive_errors_ = 0;
   std::uint64_t reply_timeouts_ = 0;
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/spooler).
+using SpoolerNodelet = DriverPlugin<SpoolerDevice>;
 
 }  // namespace endurance_driver
 

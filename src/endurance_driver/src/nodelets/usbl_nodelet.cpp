@@ -13,19 +13,17 @@
 
 namespace endurance_driver {
 
-class UsblNodelet : public DriverNodelet {
+class UsblDevice : public DriverNodelet {
  public:
-  ~UsblNodelet() override { stopWorker(); }
-
  protected:
   std::string protocol() const override { return "psimssb"; }
   std::string defaultFrameId() const override { return "usbl_link"; }
   double defaultExpectedRate() const override { return 0.3; }
 
-  void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    sigma_a_ = checkedParam(pnh, "horizontal_sigma_base", 0.9, 0.0, 100.0);
-    sigma_b_ = checkedParam(pnh, "horizontal_sigma_per_range", 0.019, 0.0, 1.0);
-    sigma_z_ = checkedParam(pnh, "vertical_sigma", 10.0, 0.0, 1000.0);
+  void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) override {
+    sigma_a_ = params.number("horizontal_sigma_base", 0.9, 0.0, 100.0, "m");
+    sigma_b_ = params.number("horizontal_sigma_per_range", 0.019, 0.0, 1.0, "m/m");
+    sigma_z_ = params.number("vertical_sigma", 10.0, 0.0, 1000.0, "m");
     pub_ = nh.advertise<endurance_msgs::UsblFix>("usbl/fix", 10);
   }
 
@@ -69,6 +67,9 @@ class UsblNodelet : public DriverNodelet {
   double sigma_b_ = 0.019;  // [m/m]
   double sigma_z_ = 10.0;   // [m]
 };
+
+/// The nodelet class (nodelet_plugins.xml: endurance_driver/usbl).
+using UsblNodelet = DriverPlugin<UsblDevice>;
 
 }  // namespace endurance_driver
 

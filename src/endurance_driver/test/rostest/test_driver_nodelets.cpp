@@ -16,6 +16,7 @@
 #include <poll.h>
 #include <pty.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Image.h>
@@ -286,6 +287,58 @@ TEST(DriverNodelets, UsblOverUdpRejectsBadChecksum) {
   ASSERT_TRUE(waitFor([&] { return diag.value("usbl link", "checksum failures") == "1"; }));
 }
 
+/// True when a /rosout message of `level` contains every one of `parts`.
+bool logged(Collector<rosgraph_msgs::Log>& log, std::uint8_t level,
+            const std::vector<std::string>& parts) {
+  for (const auto& m : log.get()) {
+    if (m.level != level) continue;
+    bool all = true;
+    for (const std::string& p : parts) all = all && m.msg.find(p) != std::string::npos;
+    if (all) return true;
+  }
+  return false;
+}
+
+TEST(DriverNodelets, AnOutOfRangeParameterStopsTheStartVisibly) {
+  ros::NodeHandle nh;
+  Collector<rosgraph_msgs::Log> log(nh, "/rosout");
+  Collector<diagnostic_msgs::DiagnosticArray> diagnostics(nh, "/diagnostics");
+  ros::WallDuration(0.5).sleep();  // subscriptions connected
+  ros::param::set("/bad_usbl/latency", 20.0);
+  // The manager refuses the load, so a `nodelet load` process exits non-zero.
+  EXPECT_FALSE(loadNodelet("/bad_usbl", "endurance_driver/usbl",
+                           {{"uri", "udp://127.0.0.1:" + std::to_string(freeUdpPort())}}));
+  EXPECT_TRUE(waitFor([&] {
+    return logged(log, rosgraph_msgs::Log::FATAL,
+                  {"/bad_usbl", "~latency = 20 s outside [0, 10] s"});
+  }));
+  EXPECT_TRUE(waitFor([&] {
+    for (const auto& a : diagnostics.get()) {
+      for (const auto& st : a.status) {
+        if (st.level == diagnostic_msgs::DiagnosticStatus::ERROR &&
+            st.name.find("/bad_usbl") != std::string::npos &&
+            st.message.find("~latency") != std::string::npos) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }));
+}
+
+TEST(DriverNodelets, AKeyNobodyReadsIsWarnedAbout) {
+  ros::NodeHandle nh;
+  Collector<rosgraph_msgs::Log> log(nh, "/rosout");
+  ros::WallDuration(0.5).sleep();
+  ros::param::set("/typo_usbl/vertical_sigmaa", 5.0);  // vertical_sigma, misspelt
+  ASSERT_TRUE(loadNodelet(
+      "/typo_usbl", "endurance_driver/usbl",
+      {{"uri", "udp://127.0.0.1:" + std::to_string(freeUdpPort())}, {"device_name", "typo_usbl"}}));
+  EXPECT_TRUE(waitFor([&] {
+    return logged(log, rosgraph_msgs::Log::WARN, {"/typo_usbl", "~vertical_sigmaa"});
+  }));
+}
+
 TEST(DriverNodelets, AltimeterOverPty) {
   ros::NodeHandle nh;
   int master = -1;
@@ -445,7 +498,8 @@ TEST(DriverNodelets, DvlReplaysARealRecordingFromAFile) {
   EXPECT_EQ(first.coordinate_mode, endurance_msgs::Dvl::COORDINATE_SHIP);
   EXPECT_NEAR(first.velocity.x, 0.137, 1e-9);
   EXPECT_NEAR(first.velocity.y, -0.058, 1e-9);
-  // PD0 bottom-track ranges are vertical; Dvl.range is along the beam (30 deg), altitude their mean.
+  // PD0 bottom-track ranges are vertical; Dvl.range is along the beam (30 deg), altitude their
+  // mean.
   EXPECT_NEAR(first.range[0], 14.23 / std::cos(M_PI / 6.0), 1e-9);
   EXPECT_NEAR(first.altitude, (14.23 + 14.26 + 13.69 + 14.81) / 4.0, 1e-9);
   EXPECT_EQ(first.num_good_beams, 4);

@@ -13,6 +13,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
@@ -20,6 +21,7 @@
 #include <mutex>
 #include <string>
 
+#include "endurance_common/params.h"
 #include "endurance_sonde/profiler.h"
 
 namespace endurance_sonde {
@@ -31,11 +33,12 @@ class ProfilerRos {
   ProfilerRos(const ProfilerRos&) = delete;
   ProfilerRos& operator=(const ProfilerRos&) = delete;
 
-  // false when a parameter was invalid (the reason is logged as fatal); nothing is started then.
-  bool ok() const { return ok_; }
+  // Throws (endurance_common::ParamError, std::invalid_argument) naming the parameter and its
+  // allowed range when a parameter is invalid; nothing is started then.
 
  private:
-  bool loadParameters(ros::NodeHandle& pnh, ProfilerConfig* config, std::string* error);
+  void loadParameters(endurance_common::ParamReader& params, ProfilerConfig* config);
+  void publishFixedFrames();
   void executeCb(const endurance_msgs::ProfileGoalConstPtr& goal);
   void executeCast(const endurance_msgs::ProfileGoalConstPtr& goal);
   bool manualCb(endurance_msgs::SpoolManual::Request& req,
@@ -118,6 +121,8 @@ class ProfilerRos {
   ros::ServiceServer manual_srv_;
   ros::Timer timer_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Time last_geometry_stamp_;  // of the last spooler -> sonde transform sent
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer diagnostics_timer_;
   std::unique_ptr<actionlib::SimpleActionServer<endurance_msgs::ProfileAction>> server_;

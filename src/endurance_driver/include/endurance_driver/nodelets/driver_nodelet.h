@@ -1,5 +1,6 @@
 // Common skeleton of every device nodelet: a transport chosen by the `uri` parameter, a worker
-// thread (atomic stop flag, joined in the destructor) that reads bytes, publishes them raw
+// thread (atomic stop flag; joined by DriverPlugin's destructor before the device's own members
+// go, so no device class has to remember it) that reads bytes, publishes them raw
 // (endurance_msgs/RawData) and hands them to the protocol parser of the derived class, an
 // outgoing queue written by the same thread, and diagnostic_updater status (rate against the
 // expected rate, age of the last good frame, parser and transport counters).
@@ -19,6 +20,13 @@
 //   raw_input_topic (string, "")            reparse mode: no device; parse the device->host
 //                                           RawData of this topic (e.g. from rosbag play)
 //                                           instead, stamped with the RawData stamps
+//
+// Every parameter is read through endurance_common::ParamReader: a value outside its range
+// stops the start (FATAL log, ERROR diagnostic, the loader process exits non-zero), and a key in
+// the nodelet's namespace that nobody read is warned about.
+//
+// Adding a device: derive `class FooDevice : public DriverNodelet`, implement the hooks below,
+// and export `DriverPlugin<FooDevice>` (see ahrs_nodelet.cpp).
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -34,6 +42,8 @@
 #include <thread>
 
 #include <endurance_msgs/RawData.h>
+
+#include "endurance_common/params.h"
 
 #include "endurance_driver/clock_mapper.h"
 #include "endurance_driver/protocol/parser_stats.h"
@@ -51,9 +61,10 @@ class DriverNodelet : public nodelet::Nodelet {
   /// Default values of the per-device parameters.
   virtual std::string defaultFrameId() const = 0;
   virtual double defaultExpectedRate() const = 0;
-  /// Reads device parameters and advertises topics. Throws std::invalid_argument with a
+  /// Reads the device's parameters from `params` (the nodelet's private namespace) and
+  /// advertises topics. Throws (ParamError from the reader, or std::invalid_argument) with a
   /// message naming the parameter and its allowed range.
-  virtual void configure(ros::NodeHandle& nh, ros::NodeHandle& pnh) = 0;
+  virtual void configure(ros::NodeHandle& nh, endurance_common::ParamReader& params) = 0;
   /// Called from the worker thread with bytes just read.
   virtual void handleBytes(const std::uint8_t* data, std::size_t n, const ros::Time& arrival) = 0;
   virtual protocol::ParserStats parserStats() const = 0;
@@ -66,8 +77,8 @@ class DriverNodelet : public nodelet::Nodelet {
   /// Extra diagnostics of the device.
   virtual void addDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& /*stat*/) {}
 
-  /// Stops and joins the worker and the reparse subscription. Every derived class calls it in
-  /// its destructor, so the worker never runs a hook of an already destroyed derived object.
+  /// Stops and joins the worker and the reparse subscription. DriverPlugin calls it before the
+  /// device object is destroyed, so the worker never runs a hook of a destroyed device.
   void stopWorker();
   /// Queues bytes for the device (thread-safe); they are written and published as RawData out.
   void send(const std::string& bytes);
@@ -111,9 +122,12 @@ class DriverNodelet : public nodelet::Nodelet {
   std::atomic<bool> connected_{false};
 };
 
-/// Reads a double parameter and checks lo <= value <= hi; throws std::invalid_argument naming
-/// the parameter and the range.
-double checkedParam(ros::NodeHandle& pnh, const std::string& name, double fallback, double lo,
-                    double hi);
+/// The nodelet class of a device: stops the worker first thing in its destruction, while the
+/// device's members the worker's hooks use still exist.
+template <class Device>
+class DriverPlugin final : public Device {
+ public:
+  ~DriverPlugin() override { this->stopWorker(); }
+};
 
 }  // namespace endurance_driver
