@@ -12,7 +12,6 @@
   <arg name="world_file" default="$(dirname)/../config/lake/west_lake_bonney.yaml"/>
   <arg name="sim_file" default="$(dirname)/../config/sim.yaml"/>
   <arg name="sensors_file" default="$(dirname)/../config/sim_sensors.yaml"/>
-  <arg name="manager" default="endurance_manager"/>
   <!-- The filter starts where config/sim.yaml puts the vehicle (on the vehicle: where it is lowered
        through the melt hole). -->
   <arg name="initial_position" default="[5.0, 0.0, -5.0]"/>
@@ -31,7 +30,10 @@
   </node>
 
   <include file="$(dirname)/description.launch"/>
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <!-- Nodelet managers, one process each so that no crash takes another's nodelets with it:
+       driver_manager (the instrument drivers, drivers.launch), nav_manager (the navigation filter,
+       navigation.launch), control_manager (the vehicle controller, controller.launch),
+       sonde_manager (the profiler) and dock_manager (the light detector). Each is respawned. -->
 
   <group if="$(arg drivers)">
     <!-- The simulated instruments on 127.0.0.1 (ports in sim_sensors.yaml = config/sim_ports.yaml). -->
@@ -42,20 +44,21 @@
       <param name="sensors_file" value="$(arg sensors_file)"/>
     </node>
     <include file="$(dirname)/drivers.launch">
-      <arg name="manager" value="$(arg manager)"/>
       <arg name="ports" value="$(dirname)/../config/sim_ports.yaml"/>
       <arg name="camera" value="false"/>
     </include>
     <include file="$(dirname)/navigation.launch">
-      <arg name="manager" value="$(arg manager)"/>
       <arg name="initial_position" value="$(arg initial_position)"/>
       <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
     </include>
     <!-- Sonde profiler (Profile action server; endurance_sonde/launch/profiler.launch's node in this
          manager) on the drivers' winch, altimeter and sonde; the sonde's simulated bottom camera
          renders on the profiler's picture triggers. -->
+    <node pkg="nodelet" type="nodelet" name="sonde_manager" args="manager" output="screen"
+          respawn="true" respawn_delay="1"/>
     <node pkg="nodelet" type="nodelet" name="profiler" output="screen"
-          args="load endurance_sonde/ProfilerNodelet $(arg manager)">
+          args="load endurance_sonde/ProfilerNodelet sonde_manager" respawn="true"
+          respawn_delay="1">
       <rosparam command="load" file="$(find endurance_sonde)/config/profiler.yaml"/>
     </node>
     <node pkg="endurance_sim" type="bottom_camera" name="bottom_camera" output="screen">
@@ -64,7 +67,6 @@
   </group>
 
   <include file="$(dirname)/controller.launch">
-    <arg name="manager" value="$(arg manager)"/>
     <arg name="odom" value="$(eval 'nav/odom' if drivers else 'sim/ground_truth')"/>
   </include>
 
@@ -77,8 +79,10 @@
       <param name="calibration_file" value="$(dirname)/../config/camera_up.yaml"/>
       <param name="rate" value="10.0"/>
     </node>
+    <node pkg="nodelet" type="nodelet" name="dock_manager" args="manager" output="screen"
+          respawn="true" respawn_delay="1"/>
     <node pkg="nodelet" type="nodelet" name="light_detector" output="screen"
-          args="load endurance_dock/LightDetector $(arg manager)">
+          args="load endurance_dock/LightDetector dock_manager" respawn="true" respawn_delay="1">
       <remap from="image_raw" to="camera_up/image_raw"/>
       <remap from="camera_info" to="camera_up/camera_info"/>
       <rosparam command="load" file="$(find endurance_dock)/config/light_detector.yaml"/>

@@ -64,6 +64,11 @@ add_library(${PROJECT_NAME}_nodelet src/ros/nav_filter_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
+# The filter in a process of its own (launch/navigation.launch), for crash isolation.
+add_executable(nav_filter_node src/ros/nav_filter_node.cpp)
+target_link_libraries(nav_filter_node ${catkin_LIBRARIES})
+add_dependencies(nav_filter_node ${PROJECT_NAME}_nodelet)
+
 add_executable(nav_replay tools/nav_replay.cpp)
 target_link_libraries(nav_replay ${PROJECT_NAME}_ros)
 
@@ -72,7 +77,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS nav_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS nav_filter_node nav_replay RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )

@@ -2,29 +2,76 @@
 """The vehicle flies a scripted out-and-back from the melt hole with every instrument in the loop:
 simulator -> device emulators (real protocols over TCP/UDP) -> driver nodelets -> navigation
 filter -> controller -> thrusters. On the way out the DVL loses bottom lock for 60 s (fault
-dvl_min_range, seed Mission 15); on the way back the filter process is killed and respawns from its
-checkpoint (seed Mission 16). Checked against the simulator's ground truth:
+dvl_min_range, seed Mission 15); on the way back the filter's process (nav_filter_node, hosting
+nothing else) is killed with SIGKILL, a crash rather than a clean unload, and respawns from its checkpoint (seed
+Mission 16). Checked against the simulator's ground truth:
   - every navigation driver publishes diagnostics with frames parsed and no stale data;
   - the filter's horizontal error stays bounded and finite throughout, the outage is reported in
     nav/status (no DVL lock, dead reckoning) and the error grows by less than ~max_outage_growth;
   - the restart moves the estimate by at most ~max_restart_jump relative to the true motion;
+  - the crash takes nothing else with it: the processes of the drivers and of the vehicle
+    controller are the same before and after, and the DVL, depth and thruster topics publish
+    across it without a gap longer than ~max_other_gap (well under a respawn);
   - back at the hole the estimate is within ~max_return_error of the truth.
 """
 import math
+import os
+import signal
 import sys
 import threading
 import unittest
+from xmlrpc.client import ServerProxy
 
+import rosgraph
 import rosnode
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from endurance_msgs.msg import NavStatus
+from endurance_msgs.msg import Dvl, NavStatus, ThrusterCommand
+from sensor_msgs.msg import FluidPressure
 from endurance_msgs.srv import SetFault
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool
 
 NAV_DRIVERS = ["ahrs", "dvl", "depth_fwd", "depth_aft", "usbl"]
+
+
+def node_pid(node):
+    """The process id of a ROS node, through its slave API's getPid."""
+    uri = rosnode.get_api_uri(rosgraph.Master(rospy.get_name()), node, skip_cache=True)
+    if not uri:
+        raise RuntimeError("node %s is not registered" % node)
+    code, msg, pid = ServerProxy(uri).getPid(rospy.get_name())
+    if code != 1:
+        raise RuntimeError("getPid of %s: %s" % (node, msg))
+    return pid
+
+
+def sigkill_node_process(node):
+    """SIGKILLs the process of a ROS node on this host: a crash, not a clean unload."""
+    pid = node_pid(node)
+    os.kill(pid, signal.SIGKILL)
+    return pid
+
+
+class ArrivalGaps:
+    """Header stamps of a topic, for the largest gap between consecutive messages in a window."""
+
+    def __init__(self, topic, msg_type):
+        self.lock = threading.Lock()
+        self.stamps = []
+        rospy.Subscriber(topic, msg_type, self.on_msg, queue_size=100)
+
+    def on_msg(self, msg):
+        with self.lock:
+            self.stamps.append(msg.header.stamp.to_sec())
+
+    def largest_gap(self, t0, t1):
+        with self.lock:
+            s = sorted(t for t in self.stamps if t0 <= t <= t1)
+        if len(s) < 2:
+            return float("inf")
+        return max(b - a for a, b in zip(s, s[1:]))
 
 
 class Recorder:
@@ -120,6 +167,10 @@ class SimNavigationTest(unittest.TestCase):
         max_restart_jump = rospy.get_param("~max_restart_jump", 0.5)
         max_return_error = rospy.get_param("~max_return_error", 3.0)
         max_error = rospy.get_param("~max_error", 5.0)
+        max_other_gap = rospy.get_param("~max_other_gap", 1.0)
+        others = {"dvl/data": ArrivalGaps("dvl/data", Dvl),
+                  "depth/fwd/pressure": ArrivalGaps("depth/fwd/pressure", FluidPressure),
+                  "thrusters/command": ArrivalGaps("thrusters/command", ThrusterCommand)}
 
         self.wait_until(lambda: rec.error_now() is not None, 120.0, "nav/odom paired with truth")
         t_start = rospy.get_time()
@@ -165,14 +216,27 @@ class SimNavigationTest(unittest.TestCase):
         self.wait_until(lambda: rec.status is not None and rec.status.dvl_lock, 30.0,
                         "DVL lock after the outage")
 
-        # Kill the filter; roslaunch respawns it and it resumes from its checkpoint.
+        # Crash the filter's process; roslaunch respawns its manager and its loader, and the
+        # filter resumes from its checkpoint.
         self.wait_until(lambda: rospy.get_time() >= t_start + restart_at, restart_at,
                         "the restart time")
         with rec.lock:
             gaps_before = len(rec.gaps)
-        rosnode.kill_nodes(["nav_filter"])
+        t_kill = rospy.get_time()
+        survivors = {n: node_pid(n) for n in ("/driver_manager", "/control_manager")}
+        pid = sigkill_node_process("/nav_filter")
+        rospy.loginfo("SIGKILL to nav_filter (pid %d)", pid)
         self.wait_until(lambda: len(rec.gaps) > gaps_before, 120.0,
                         "nav/odom from the respawned filter")
+        t_back = rospy.get_time()
+        for topic, gaps in others.items():
+            gap = gaps.largest_gap(t_kill - 5.0, t_back)
+            rospy.loginfo("%s: largest gap %.2f s across the filter's crash", topic, gap)
+            self.assertLess(gap, max_other_gap,
+                            "%s stopped for %.2f s when the filter crashed" % (topic, gap))
+        for node, before in survivors.items():
+            self.assertEqual(node_pid(node), before, "%s was restarted by the crash" % node)
+        self.assertNotEqual(node_pid("/nav_filter"), pid, "nav_filter was not respawned")
         with rec.lock:
             before, truth_before, after, truth_after = rec.gaps[gaps_before]
         self.assertIsNotNone(truth_before)
