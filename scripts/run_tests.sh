@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test run behind `make test`: catkin_lint on every package, every gtest/rostest/launch check that
-# the packages register (catkin_make run_tests), a short bounded fuzz run of every protocol parser,
+# the packages register (catkin_make run_tests), the simulated lake launched from the install space,
+# a short bounded fuzz run of every protocol parser,
 # then one summary line `N passed, M failed` counted from the JUnit XML of all of them.
 set -o pipefail
 cd "$(dirname "$0")/.."
@@ -30,7 +31,13 @@ if [ $rc -ne 0 ]; then
     test_targets_build build/run_tests.log
 fi
 
-# 3. A short fuzz run of every parser (longer runs: `make fuzz`).
+# 3. The simulated lake from the install space (catkin_make install; roslaunch endurance_mission).
+mkdir -p "$results/install_space"
+if ! bash scripts/test_install_space.sh "$results/install_space/install_space.xml"; then
+  echo "install_space: failed (see build/install_space.log, build/install_space_roslaunch.log)"
+fi
+
+# 4. A short fuzz run of every parser (longer runs: `make fuzz`).
 if [ -x src/endurance_driver/fuzz/run_fuzz.sh ]; then
   bash src/endurance_driver/fuzz/run_fuzz.sh "${FUZZ_TEST_SECONDS:-5}" "$PWD/build/fuzz_short" \
     > build/fuzz_short.log 2>&1

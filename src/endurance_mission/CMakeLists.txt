@@ -46,6 +46,12 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets frame_publisher sc
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The stack's use-case launch files, its YAML files and the operator views live at the workspace
+# root (launch/, config/, rviz/); they install here side by side, so that their
+# $(dirname)/../config paths hold in the install space as in the source tree:
+# `roslaunch endurance_mission sim.launch` from install/setup.bash.
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../launch ${CMAKE_CURRENT_SOURCE_DIR}/../../config
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
