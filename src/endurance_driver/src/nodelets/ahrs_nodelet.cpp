@@ -10,7 +10,6 @@
 namespace endurance_driver {
 
 class AhrsDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "mip"; }
   std::string defaultFrameId() const override { return "imu_link"; }

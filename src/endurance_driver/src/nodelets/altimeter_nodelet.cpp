@@ -11,7 +11,6 @@
 namespace endurance_driver {
 
 class AltimeterDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "pa500"; }
   std::string defaultFrameId() const override { return "sonde_link"; }

@@ -14,7 +14,6 @@
 namespace endurance_driver {
 
 class DepthDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "paro"; }
   std::string defaultFrameId() const override { return "depth_fwd_link"; }

@@ -16,7 +16,6 @@
 namespace endurance_driver {
 
 class DvlDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "pd0"; }
   std::string defaultFrameId() const override { return "dvl_link"; }

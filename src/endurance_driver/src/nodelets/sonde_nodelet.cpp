@@ -12,7 +12,6 @@
 namespace endurance_driver {
 
 class SondeDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "sonde"; }
   std::string defaultFrameId() const override { return "sonde_link"; }

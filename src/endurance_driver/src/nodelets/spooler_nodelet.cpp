@@ -22,7 +22,6 @@ namespace endurance_driver {
 namespace copley = protocol::copley;
 
 class SpoolerDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "copley"; }
   std::string defaultFrameId() const override { return "spooler_link"; }

@@ -14,7 +14,6 @@
 namespace endurance_driver {
 
 class UsblDevice : public DriverNodelet {
- public:
  protected:
   std::string protocol() const override { return "psimssb"; }
   std::string defaultFrameId() const override { return "usbl_link"; }
