@@ -12,5 +12,7 @@
   <!-- Only ros_params.h uses these; params.h is ROS-free. -->
   <depend>roscpp</depend>
   <depend>diagnostic_msgs</depend>
+  <!-- Only yaml_params.h uses it. -->
+  <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
 </package>

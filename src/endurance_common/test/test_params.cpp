@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <functional>
 #include <string>
 
 #include "endurance_common/params.h"
+#include "endurance_common/yaml_params.h"
 
 using endurance_common::checkRange;
 using endurance_common::ParamError;
@@ -138,6 +140,44 @@ TEST(ParamReader, ListsTheKeysNobodyRead) {
   const std::vector<std::string> left = partial.unread();
   EXPECT_NE(std::find(left.begin(), left.end(), "usbl/window_size"), left.end());
   EXPECT_EQ(std::find(left.begin(), left.end(), "usbl/gate_chi2"), left.end());
+}
+
+TEST(YamlParams, AFileReadsLikeTheParameterServer) {
+  const ParamValue tree =
+      endurance_common::fromYaml(YAML::Load("name: grid_east\n"
+                                            "transit: {depth: 5, speed: 0.5}\n"
+                                            "points:\n"
+                                            "  - {x: 100.0, y: -20, images: true, label: '7'}\n"
+                                            "spacing: 1e2\n"));
+  ParamReader r(tree, "mission.yaml: ");
+  EXPECT_EQ(r.text("name", ""), "grid_east");
+  EXPECT_DOUBLE_EQ(r.number("transit/depth", 0.0, 3.0, 12.0, "m"), 5.0);
+  EXPECT_DOUBLE_EQ(r.number("spacing", 0.0, 10.0, 500.0, "m"), 100.0);
+  const ParamValue* points = r.raw("points");
+  ASSERT_NE(points, nullptr);
+  ASSERT_EQ(points->items().size(), 1u);
+  const ParamValue& p = points->items()[0];
+  EXPECT_EQ(p.find("y")->type(), ParamValue::Type::kInt);
+  EXPECT_EQ(p.find("x")->type(), ParamValue::Type::kDouble);
+  EXPECT_TRUE(p.find("images")->asBool());
+  EXPECT_EQ(p.find("label")->type(), ParamValue::Type::kString);  // quoted: stays a string
+  EXPECT_EQ(r.unreadMessage().find("transit/speed") != std::string::npos, true);
+}
+
+TEST(YamlParams, MalformedYamlNamesTheFile) {
+  const std::string path = testing::TempDir() + "/bad_mission.yaml";
+  {
+    std::ofstream f(path);
+    f << "points: [ {x: 1, y: 2\n";
+  }
+  try {
+    endurance_common::loadYamlFile(path);
+    FAIL() << "malformed YAML accepted";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_mission.yaml: not valid YAML"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(endurance_common::loadYamlFile(path + ".missing"), ParamError);
 }
 
 int main(int argc, char** argv) {
