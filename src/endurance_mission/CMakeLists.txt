@@ -5,14 +5,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS endurance_msgs geometry_msgs nav_msgs nodelet roscpp std_msgs tf2 tf2_ros)
+find_package(catkin REQUIRED COMPONENTS endurance_common endurance_msgs geometry_msgs nav_msgs nodelet
+  roscpp std_msgs tf2 tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs nodelet roscpp std_msgs tf2 tf2_ros
+  CATKIN_DEPENDS endurance_common endurance_msgs geometry_msgs nav_msgs nodelet roscpp std_msgs tf2
+    tf2_ros
   DEPENDS EIGEN3 YAML_CPP
 )
 
@@ -56,4 +58,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_controller ${PROJECT_NAME}_core)
   catkin_add_gtest(test_waypoint_follower test/test_waypoint_follower.cpp test/test_main.cpp)
   target_link_libraries(test_waypoint_follower ${PROJECT_NAME}_core)
+
+  # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
+  # with a valid start, an unknown key is warned about.
+  find_package(rostest REQUIRED)
+  add_rostest(test/controller_bad_parameter.test)
 endif()

@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
+  <depend>endurance_common</depend>
   <depend>endurance_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -19,6 +20,9 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <export>

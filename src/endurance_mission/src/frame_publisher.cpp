@@ -8,36 +8,44 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "endurance_common/ros_params.h"
+
 namespace {
 
-std::vector<double> triple(XmlRpc::XmlRpcValue& v, const std::string& field) {
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3)
-    throw std::runtime_error(field + ": expected a list of 3 numbers");
-  std::vector<double> out;
-  for (int i = 0; i < 3; ++i) {
-    if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble)
-      out.push_back(static_cast<double>(v[i]));
-    else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt)
-      out.push_back(static_cast<int>(v[i]));
-    else
-      throw std::runtime_error(field + "[" + std::to_string(i) + "]: expected a number");
-    if (!std::isfinite(out.back())) throw std::runtime_error(field + ": expected finite numbers");
-  }
-  return out;
-}
+using endurance_common::ParamError;
+using endurance_common::ParamReader;
+using endurance_common::ParamValue;
+using endurance_common::Range;
 
-std::string text(XmlRpc::XmlRpcValue& entry, const std::string& key, const std::string& field) {
-  if (!entry.hasMember(key) || entry[key].getType() != XmlRpc::XmlRpcValue::TypeString)
-    throw std::runtime_error(field + "." + key + ": expected a frame name (string)");
-  const std::string s = entry[key];
-  if (s.empty() || s[0] == '/')
-    throw std::runtime_error(field + "." + key +
-                             ": frame names are non-empty, without a leading '/'");
-  return s;
+// One entry {parent, child, xyz [m], rpy [rad]} of ~frames; warns about its unknown keys.
+geometry_msgs::TransformStamped readFrame(const ParamValue& entry, const std::string& field) {
+  if (entry.type() != ParamValue::Type::kMap) {
+    throw ParamError(field, field + ": expected {parent, child, xyz, rpy}");
+  }
+  ParamReader e(entry, field + "/");
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = e.frame("parent", "");
+  t.child_frame_id = e.frame("child", "");
+  if (!e.has("xyz")) {
+    throw ParamError(e.field("xyz"), e.field("xyz") + " is required (3 numbers [m])");
+  }
+  const std::vector<double> xyz = e.numbers("xyz", {}, 3, Range::closed(-1.0e5, 1.0e5), "m");
+  const std::vector<double> rpy =
+      e.numbers("rpy", {0.0, 0.0, 0.0}, 3, Range::closed(-2.0 * M_PI, 2.0 * M_PI), "rad");
+  endurance_common::warnUnread(e, "frame_publisher");
+  t.transform.translation.x = xyz[0];
+  t.transform.translation.y = xyz[1];
+  t.transform.translation.z = xyz[2];
+  tf2::Quaternion q;
+  q.setRPY(rpy[0], rpy[1], rpy[2]);
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
 }
 
 }  // namespace
@@ -45,38 +53,26 @@ std::string text(XmlRpc::XmlRpcValue& entry, const std::string& key, const std::
 int main(int argc, char** argv) {
   ros::init(argc, argv, "frame_publisher");
   ros::NodeHandle pnh("~");
-  XmlRpc::XmlRpcValue frames;
   std::vector<geometry_msgs::TransformStamped> out;
   try {
-    if (!pnh.getParam("frames", frames) || frames.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      throw std::runtime_error("~frames: expected a list of {parent, child, xyz, rpy}");
-    for (int i = 0; i < frames.size(); ++i) {
-      const std::string field = "~frames[" + std::to_string(i) + "]";
-      XmlRpc::XmlRpcValue& e = frames[i];
-      if (e.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-        throw std::runtime_error(field + ": expected {parent, child, xyz, rpy}");
-      geometry_msgs::TransformStamped t;
-      t.header.frame_id = text(e, "parent", field);
-      t.child_frame_id = text(e, "child", field);
-      if (!e.hasMember("xyz")) throw std::runtime_error(field + ".xyz: missing");
-      const auto xyz = triple(e["xyz"], field + ".xyz");
-      std::vector<double> rpy{0, 0, 0};
-      if (e.hasMember("rpy")) rpy = triple(e["rpy"], field + ".rpy");
-      t.transform.translation.x = xyz[0];
-      t.transform.translation.y = xyz[1];
-      t.transform.translation.z = xyz[2];
-      tf2::Quaternion q;
-      q.setRPY(rpy[0], rpy[1], rpy[2]);
-      t.transform.rotation.x = q.x();
-      t.transform.rotation.y = q.y();
-      t.transform.rotation.z = q.z();
-      t.transform.rotation.w = q.w();
+    ParamReader params = endurance_common::privateParams(pnh);
+    const ParamValue* frames = params.raw("frames");
+    if (frames == nullptr || frames->type() != ParamValue::Type::kList) {
+      throw ParamError("~frames", "~frames: expected a list of {parent, child, xyz, rpy}");
+    }
+    for (std::size_t i = 0; i < frames->items().size(); ++i) {
+      geometry_msgs::TransformStamped t =
+          readFrame(frames->items()[i], "~frames[" + std::to_string(i) + "]");
       t.header.stamp = ros::Time::now();
       out.push_back(t);
     }
+    endurance_common::warnUnread(params, "frame_publisher");
   } catch (const std::exception& e) {
-    ROS_FATAL("frame_publisher: %s", e.what());
-    return 2;
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "lake frames", e);
+    } catch (const std::exception&) {
+      return 2;  // logged and on /diagnostics
+    }
   }
   tf2_ros::StaticTransformBroadcaster broadcaster;
   broadcaster.sendTransform(out);

@@ -8,57 +8,64 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
+#include <tf2/utils.h>
 
+#include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_mission/waypoint_follower.h"
 
 namespace {
 
-double member(XmlRpc::XmlRpcValue& v, const char* key, const std::string& field) {
-  if (!v.hasMember(key)) throw std::invalid_argument(field + "." + key + ": missing");
-  XmlRpc::XmlRpcValue& x = v[key];
-  if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(x);
-  if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(x);
-  throw std::invalid_argument(field + "." + key + ": expected a number");
-}
+using endurance_common::ParamError;
+using endurance_common::ParamReader;
+using endurance_common::ParamValue;
+using endurance_common::Range;
 
-std::vector<endurance_mission::Waypoint> loadPlan(ros::NodeHandle& pnh) {
-  const std::string plan = pnh.param<std::string>("plan", "out_and_back");
-  const double depth = pnh.param("depth", 5.0), speed = pnh.param("speed", 0.4);
-  const double bearing = pnh.param("bearing", 0.0);
-  if (plan == "out_and_back") {
-    const double range = pnh.param("range", 100.0);
-    if (!(range > 0.0 && range <= 3000.0))
-      throw std::invalid_argument("~range: " + std::to_string(range) + " outside (0, 3000] m");
-    return endurance_mission::outAndBack(range, bearing, depth, speed);
-  }
-  if (plan == "lawnmower") {
-    const double len = pnh.param("lane_length", 200.0), spacing = pnh.param("spacing", 20.0);
-    const int lanes = pnh.param("lanes", 4);
-    if (!(len > 0.0 && len <= 3000.0))
-      throw std::invalid_argument("~lane_length: outside (0, 3000] m");
-    if (!(spacing > 0.0 && spacing <= 500.0))
-      throw std::invalid_argument("~spacing: outside (0, 500] m");
-    if (lanes < 1 || lanes > 100) throw std::invalid_argument("~lanes: outside 1..100");
-    return endurance_mission::lawnmower(len, spacing, lanes, bearing, depth, speed);
-  }
+// The ranges of endurance_mission::validate(): depth [m] positive down, surge speed [m/s].
+const Range kDepth = Range::closed(0.5, 60.0);
+const Range kSpeed = Range::aboveTo(0.0, 1.0);
+
+std::vector<endurance_mission::Waypoint> loadPlan(ParamReader& params) {
+  const std::string plan =
+      params.choice("plan", "out_and_back", {"out_and_back", "lawnmower", "waypoints"});
   if (plan == "waypoints") {
-    XmlRpc::XmlRpcValue list;
-    if (!pnh.getParam("waypoints", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      throw std::invalid_argument("~waypoints: expected a list of {x, y, depth, speed}");
+    const ParamValue* list = params.raw("waypoints");
+    if (list == nullptr || list->type() != ParamValue::Type::kList) {
+      throw ParamError("~waypoints", "~waypoints: expected a list of {x, y, depth, speed}");
+    }
     std::vector<endurance_mission::Waypoint> out;
-    for (int i = 0; i < list.size(); ++i) {
+    for (std::size_t i = 0; i < list->items().size(); ++i) {
       const std::string f = "~waypoints[" + std::to_string(i) + "]";
-      if (list[i].getType() != XmlRpc::XmlRpcValue::TypeStruct)
-        throw std::invalid_argument(f + ": expected {x, y, depth, speed}");
-      out.push_back({member(list[i], "x", f), member(list[i], "y", f), member(list[i], "depth", f),
-                     member(list[i], "speed", f)});
+      if (list->items()[i].type() != ParamValue::Type::kMap) {
+        throw ParamError(f, f + ": expected {x, y, depth, speed}");
+      }
+      ParamReader w(list->items()[i], f + "/");
+      endurance_mission::Waypoint p;
+      p.x = w.requiredNumber("x", Range::any(), "m");
+      p.y = w.requiredNumber("y", Range::any(), "m");
+      p.depth = w.requiredNumber("depth", kDepth, "m");
+      p.speed = w.requiredNumber("speed", kSpeed, "m/s");
+      endurance_common::warnUnread(w, "scripted_path");
+      out.push_back(p);
     }
     return out;
   }
-  throw std::invalid_argument("~plan: '" + plan +
-                              "' is not one of out_and_back, lawnmower, waypoints");
+  const double depth = params.number("depth", 5.0, kDepth, "m");
+  const double speed = params.number("speed", 0.4, kSpeed, "m/s");
+  const double bearing =
+      params.number("bearing", 0.0, Range::closed(-2.0 * M_PI, 2.0 * M_PI), "rad");
+  if (plan == "out_and_back") {
+    const double range = params.number("range", 100.0, Range::aboveTo(0.0, 3000.0), "m");
+    return endurance_mission::outAndBack(range, bearing, depth, speed);
+  }
+  const double len = params.number("lane_length", 200.0, Range::aboveTo(0.0, 3000.0), "m");
+  const double spacing = params.number("spacing", 20.0, Range::aboveTo(0.0, 500.0), "m");
+  const int lanes = static_cast<int>(params.integer("lanes", 4, 1, 100));
+  return endurance_mission::lawnmower(len, spacing, lanes, bearing, depth, speed);
 }
 
 }  // namespace
@@ -67,14 +74,20 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "scripted_path");
   ros::NodeHandle nh, pnh("~");
   std::unique_ptr<endurance_mission::WaypointFollower> follower;
+  double start_delay = 0.0;  // [s] of odometry stamps before the first setpoint
   try {
+    ParamReader params = endurance_common::privateParams(pnh);
     follower = std::make_unique<endurance_mission::WaypointFollower>(
-        loadPlan(pnh), endurance_mission::FollowerConfig{});
+        loadPlan(params), endurance_mission::FollowerConfig{});
+    start_delay = params.number("start_delay", 0.0, Range::closed(0.0, 3600.0), "s");
+    endurance_common::warnUnread(params, "scripted_path");
   } catch (const std::exception& e) {
-    ROS_FATAL("scripted_path: %s", e.what());
-    return 2;
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "scripted path", e);
+    } catch (const std::exception&) {
+      return 2;  // logged and on /diagnostics
+    }
   }
-  const double start_delay = pnh.param("start_delay", 0.0);
   ros::Publisher pub = nh.advertise<endurance_msgs::VelocitySetpoint>("cmd/velocity", 10);
   ros::Publisher done_pub = nh.advertise<std_msgs::Bool>("scripted_path/done", 1, true);
   std_msgs::Bool done;
@@ -85,9 +98,7 @@ int main(int argc, char** argv) {
   auto odom_cb = [&](const nav_msgs::Odometry::ConstPtr& m) {
     if (start.isZero()) start = m->header.stamp;
     if ((m->header.stamp - start).toSec() < start_delay) return;
-    const auto& q = m->pose.pose.orientation;
-    const double yaw =
-        std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    const double yaw = tf2::getYaw(m->pose.pose.orientation);
     const auto sp = follower->update({m->pose.pose.position.x, m->pose.pose.position.y}, yaw);
     if (follower->index() != last_index) {
       last_index = follower->index();

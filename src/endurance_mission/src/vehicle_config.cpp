@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "endurance_common/params.h"
+
 namespace endurance_mission {
 namespace {
 
@@ -60,7 +62,12 @@ VehicleModel loadVehicleModel(const std::string& path) {
   const YAML::Node thr = need(root, "thrusters", path, "thrusters");
   m.max_thrust =
       number(need(thr, "max_thrust", path, "thrusters.max_thrust"), path, "thrusters.max_thrust");
-  if (m.max_thrust <= 0.0) fail(path, "thrusters.max_thrust", "expected > 0 [N]");
+  try {
+    endurance_common::checkRange("thrusters.max_thrust", m.max_thrust,
+                                 endurance_common::Range::positive(), "N");
+  } catch (const endurance_common::ParamError& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   const YAML::Node units = need(thr, "units", path, "thrusters.units");
   if (!units.IsSequence() || units.size() == 0)
     fail(path, "thrusters.units", "expected a non-empty list of {name, position, direction}");

@@ -5,10 +5,13 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
+#include <string>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_mission/vehicle_config.h"
 #include "endurance_mission/vehicle_controller.h"
 
@@ -17,40 +20,34 @@ namespace endurance_mission {
 class VehicleControllerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
+    try {
+      start();
+    } catch (const std::exception& e) {
+      endurance_common::failStartup(getName(), "vehicle controller", e);
+    }
+  }
+
+  // Reads and checks the parameters, loads the vehicle model, wires the topics. Throws on an
+  // invalid parameter or vehicle file (the message names the field and its range).
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string vehicle_file;
-    if (!pnh.getParam("vehicle_file", vehicle_file)) {
-      NODELET_FATAL("parameter ~vehicle_file is required: path to config/vehicle.yaml");
-      throw std::runtime_error("~vehicle_file missing");
-    }
-    double rate = pnh.param("rate", 20.0);
-    timeout_ = pnh.param("setpoint_timeout", 1.0);
-    odom_timeout_ = pnh.param("odom_timeout", 0.5);
-    if (!(rate >= 1.0 && rate <= 200.0)) fatal("~rate", "1..200 Hz", rate);
-    if (!(timeout_ >= 0.05 && timeout_ <= 60.0)) fatal("~setpoint_timeout", "0.05..60 s", timeout_);
-    if (!(odom_timeout_ >= 0.01 && odom_timeout_ <= 10.0))
-      fatal("~odom_timeout", "0.01..10 s", odom_timeout_);
-    VehicleModel model;
-    try {
-      model = loadVehicleModel(vehicle_file);
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
+    using endurance_common::Range;
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh);
+    const std::string vehicle_file =
+        params.requiredText("vehicle_file", "a path to config/vehicle.yaml");
+    const double rate = params.number("rate", 20.0, 1.0, 200.0, "Hz");
+    timeout_ = params.number("setpoint_timeout", 1.0, 0.05, 60.0, "s");
+    odom_timeout_ = params.number("odom_timeout", 0.5, 0.01, 10.0, "s");
     ControllerConfig cfg;
+    cfg.max_speed = params.number("max_speed", cfg.max_speed, Range::aboveTo(0.0, 2.0), "m/s");
+    cfg.max_heave = params.number("max_heave", cfg.max_heave, Range::aboveTo(0.0, 1.0), "m/s");
+    cfg.max_yaw_rate =
+        params.number("max_yaw_rate", cfg.max_yaw_rate, Range::aboveTo(0.0, 1.0), "rad/s");
+    const VehicleModel model = loadVehicleModel(vehicle_file);
     cfg.net_buoyancy = model.net_buoyancy;
     cfg.quadratic_drag = model.quadratic_drag;
     cfg.linear_drag = model.linear_drag;
-    cfg.max_speed = pnh.param("max_speed", cfg.max_speed);
-    cfg.max_heave = pnh.param("max_heave", cfg.max_heave);
-    cfg.max_yaw_rate = pnh.param("max_yaw_rate", cfg.max_yaw_rate);
-    if (!(cfg.max_speed > 0.0 && cfg.max_speed <= 2.0))
-      fatal("~max_speed", "(0, 2] m/s", cfg.max_speed);
-    if (!(cfg.max_heave > 0.0 && cfg.max_heave <= 1.0))
-      fatal("~max_heave", "(0, 1] m/s", cfg.max_heave);
-    if (!(cfg.max_yaw_rate > 0.0 && cfg.max_yaw_rate <= 1.0))
-      fatal("~max_yaw_rate", "(0, 1] rad/s", cfg.max_yaw_rate);
     controller_ = std::make_unique<VehicleController>(
         cfg, ThrustAllocator(model.thrusters, model.max_thrust));
     n_thrusters_ = model.thrusters.size();
@@ -61,12 +58,7 @@ class VehicleControllerNodelet : public nodelet::Nodelet {
                              ros::TransportHints().tcpNoDelay());
     sub_sp_ = nh.subscribe("cmd/velocity", 10, &VehicleControllerNodelet::setpointCb, this);
     timer_ = nh.createTimer(ros::Duration(dt_), &VehicleControllerNodelet::step, this);
-  }
-
-  [[noreturn]] void fatal(const std::string& name, const std::string& range, double value) {
-    NODELET_FATAL("parameter %s = %g is out of range; allowed %s", name.c_str(), value,
-                  range.c_str());
-    throw std::runtime_error(name + " out of range");
+    endurance_common::warnUnread(params, getName());
   }
 
   void odomCb(const nav_msgs::Odometry::ConstPtr& m) {

@@ -4,28 +4,27 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "endurance_common/params.h"
+
 namespace endurance_mission {
 
 void validate(const std::vector<Waypoint>& path, const FollowerConfig& c) {
+  using endurance_common::checkRange;
+  using endurance_common::Range;
   if (path.empty()) throw std::invalid_argument("waypoints: at least one waypoint is required");
   for (std::size_t i = 0; i < path.size(); ++i) {
     const std::string f = "waypoints[" + std::to_string(i) + "]";
     const Waypoint& w = path[i];
-    if (!std::isfinite(w.x) || !std::isfinite(w.y))
-      throw std::invalid_argument(f + ".x/.y: must be finite [m]");
-    if (!(w.depth >= 0.5 && w.depth <= 60.0))
-      throw std::invalid_argument(f + ".depth: " + std::to_string(w.depth) +
-                                  " outside the allowed 0.5..60 m");
-    if (!(w.speed > 0.0 && w.speed <= 1.0))
-      throw std::invalid_argument(f + ".speed: " + std::to_string(w.speed) +
-                                  " outside the allowed (0, 1] m/s");
+    checkRange(f + ".x", w.x, Range::any(), "m");
+    checkRange(f + ".y", w.y, Range::any(), "m");
+    checkRange(f + ".depth", w.depth, 0.5, 60.0, "m");
+    checkRange(f + ".speed", w.speed, Range::aboveTo(0.0, 1.0), "m/s");
   }
-  if (!(c.acceptance_radius > 0.0)) throw std::invalid_argument("acceptance_radius: must be > 0 m");
-  if (!(c.lookahead > 0.0)) throw std::invalid_argument("lookahead: must be > 0 m");
-  if (!(c.slowdown_radius >= c.acceptance_radius))
-    throw std::invalid_argument("slowdown_radius: must be >= acceptance_radius");
-  if (!(c.max_heading_error > 0.0 && c.max_heading_error <= M_PI))
-    throw std::invalid_argument("max_heading_error: must be in (0, pi] rad");
+  checkRange("acceptance_radius", c.acceptance_radius, Range::positive(), "m");
+  checkRange("lookahead", c.lookahead, Range::positive(), "m");
+  checkRange("slowdown_radius", c.slowdown_radius, Range::atLeast(c.acceptance_radius),
+             "m (at least acceptance_radius)");
+  checkRange("max_heading_error", c.max_heading_error, Range::aboveTo(0.0, M_PI), "rad");
 }
 
 WaypointFollower::WaypointFollower(std::vector<Waypoint> path, const FollowerConfig& config)

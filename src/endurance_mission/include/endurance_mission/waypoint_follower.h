@@ -26,7 +26,8 @@ struct FollowerConfig {
   double max_heading_error = 0.6;  // [rad] surge is zero beyond this heading error (turn first)
 };
 
-// Throws std::invalid_argument naming the field when a waypoint or the config is out of range.
+// Throws std::invalid_argument (endurance_common::ParamError) naming the field and its range
+// when a waypoint or the config is out of range.
 void validate(const std::vector<Waypoint>& path, const FollowerConfig& config);
 
 class WaypointFollower {
