@@ -11,6 +11,7 @@ find_package(catkin REQUIRED COMPONENTS
   cv_bridge
   diagnostic_updater
   dynamic_reconfigure
+  endurance_common
   endurance_msgs
   image_transport
   nav_msgs
@@ -19,9 +20,12 @@ find_package(catkin REQUIRED COMPONENTS
   rosbag
   roscpp
   sensor_msgs
+  tf2
+  tf2_eigen
   tf2_ros
   visualization_msgs
 )
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 
@@ -30,9 +34,9 @@ generate_dynamic_reconfigure_options(cfg/LightDetector.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS actionlib cv_bridge diagnostic_updater dynamic_reconfigure endurance_msgs
-                 image_transport nav_msgs nodelet pluginlib rosbag roscpp sensor_msgs tf2_ros
-                 visualization_msgs
+  CATKIN_DEPENDS actionlib cv_bridge diagnostic_updater dynamic_reconfigure endurance_common
+                 endurance_msgs image_transport nav_msgs nodelet pluginlib rosbag roscpp sensor_msgs
+                 tf2 tf2_eigen tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -61,7 +65,7 @@ add_library(${PROJECT_NAME}_bag_evaluation src/tools/bag_evaluation.cpp)
 target_include_directories(${PROJECT_NAME}_bag_evaluation SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_executable(evaluate_tracker src/tools/evaluate_tracker.cpp)
-target_link_libraries(evaluate_tracker ${PROJECT_NAME}_bag_evaluation)
+target_link_libraries(evaluate_tracker ${PROJECT_NAME}_bag_evaluation Boost::program_options)
 
 # The Dock action server.
 add_executable(dock_server src/ros/dock_server_node.cpp)
@@ -72,7 +76,7 @@ add_dependencies(dock_server ${catkin_EXPORTED_TARGETS})
 # send_dock_goal: one Dock goal from the command line.
 add_executable(send_dock_goal src/tools/send_dock_goal.cpp)
 target_include_directories(send_dock_goal SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(send_dock_goal ${catkin_LIBRARIES})
+target_link_libraries(send_dock_goal ${catkin_LIBRARIES} Boost::program_options)
 add_dependencies(send_dock_goal ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS dock_server ${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core
@@ -109,7 +113,7 @@ if(endurance_mission_FOUND AND endurance_sim_FOUND AND TARGET endurance_sim_came
   target_include_directories(bench_dock_dynamics SYSTEM PRIVATE ${endurance_mission_INCLUDE_DIRS}
     ${endurance_sim_INCLUDE_DIRS})
   target_link_libraries(bench_dock_dynamics ${PROJECT_NAME}_core endurance_mission_core
-    endurance_sim_camera endurance_sim_core ${OpenCV_LIBRARIES})
+    endurance_sim_camera endurance_sim_core ${OpenCV_LIBRARIES} Boost::program_options)
   install(TARGETS bench_dock_dynamics RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 

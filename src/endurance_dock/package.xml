@@ -16,10 +16,12 @@
   <!-- bench_dock_dynamics only: the simulator's and the controller's ROS-free cores -->
   <build_depend>endurance_mission</build_depend>
   <build_depend>endurance_sim</build_depend>
+  <depend>boost</depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
+  <depend>endurance_common</depend>
   <depend>endurance_msgs</depend>
   <depend>image_transport</depend>
   <depend>libopencv-dev</depend>
@@ -29,6 +31,8 @@
   <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
 

@@ -27,10 +27,12 @@
 #include <opencv2/core.hpp>
 
 #include <Eigen/Geometry>
+#include <boost/program_options.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -48,6 +50,8 @@
 #include "endurance_sim/lake_world.h"
 #include "endurance_sim/simulator.h"
 #include "endurance_sim/vehicle_model.h"
+
+namespace po = boost::program_options;
 
 namespace {
 
@@ -238,30 +242,33 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
 
 int main(int argc, char** argv) {
   int runs = 50;
-  unsigned seed = 1;
+  long seed_arg = 1;  // signed: "-1" is refused, not wrapped
   double rate = 6.0;  // [Hz] camera; 0 = 6 and 30 Hz alternately
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    try {
-      if (a == "--runs") {
-        runs = std::stoi(argv[i + 1]);
-      } else if (a == "--seed") {
-        seed = static_cast<unsigned>(std::stoul(argv[i + 1]));
-      } else if (a == "--rate") {
-        rate = std::stod(argv[i + 1]);
-      } else {
-        std::cerr << "bench_dock_dynamics: unknown option " << a << "\n";
-        return 2;
-      }
-    } catch (const std::exception&) {
-      std::cerr << "bench_dock_dynamics: bad value for " << a << "\n";
-      return 2;
-    }
-  }
-  if (runs < 1 || runs > 10000 || !(rate >= 0.0 && rate <= 100.0)) {
-    std::cerr << "bench_dock_dynamics: --runs in [1, 10000], --rate in [0, 100] Hz\n";
+  po::options_description options("usage: bench_dock_dynamics [options]");
+  options.add_options()                                                     //
+      ("runs", po::value(&runs)->value_name("N"), "ascents, [1, 10000]")    //
+      ("seed", po::value(&seed_arg)->value_name("S"), "random seed, >= 0")  //
+      ("rate", po::value(&rate)->value_name("HZ"),
+       "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)");
+  try {
+    po::variables_map vm;
+    po::store(
+        po::command_line_parser(argc, argv)
+            .options(options)
+            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
+            .run(),
+        vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "bench_dock_dynamics: " << e.what() << "\n" << options;
     return 2;
   }
+  if (runs < 1 || runs > 10000 || !(rate >= 0.0 && rate <= 100.0) || seed_arg < 0 ||
+      seed_arg > static_cast<long>(UINT32_MAX)) {
+    std::cerr << "bench_dock_dynamics: --runs in [1, 10000], --rate in [0, 100] Hz, --seed >= 0\n";
+    return 2;
+  }
+  const auto seed = static_cast<unsigned>(seed_arg);
   cv::setNumThreads(1);  // one core, as the detector figures
   const std::string config_dir = LAKE_CONFIG_DIR;
   std::shared_ptr<const endurance_sim::LakeWorld> world;

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_dock/camera_model.h"
 #include "endurance_dock/candidate_extractor.h"
 #include "endurance_dock/light_tracker.h"
@@ -38,32 +39,51 @@ namespace endurance_dock {
 class LightDetectorNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
+    try {
+      start();
+    } catch (const std::exception& e) {
+      endurance_common::failStartup(getName(), "upward camera light detector", e);
+    }
+  }
+
+  // Reads and checks the parameters, builds the extractor and the tracker, wires the topics.
+  // Throws naming the parameter and its range on an invalid one.
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
+    using endurance_common::Range;
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh);
+    // The ranges of ExtractorParams::validate() and TrackerParams::validate().
     ExtractorParams ep;
-    pnh.param("threshold", ep.threshold, ep.threshold);
-    pnh.param("adaptive_offset", ep.adaptive_offset, ep.adaptive_offset);
-    pnh.param("min_area", ep.min_area, ep.min_area);
-    pnh.param("max_area", ep.max_area, ep.max_area);
-    pnh.param("min_roundness", ep.min_roundness, ep.min_roundness);
-    pnh.param("min_contrast", ep.min_contrast, ep.min_contrast);
-    pnh.param("max_candidates", ep.max_candidates, ep.max_candidates);
+    ep.threshold = static_cast<int>(params.integer("threshold", ep.threshold, 1, 255));
+    ep.adaptive_offset =
+        static_cast<int>(params.integer("adaptive_offset", ep.adaptive_offset, 0, 255));
+    ep.min_area = params.number("min_area", ep.min_area, 1.0, 1e7, "px^2");
+    ep.max_area = params.number("max_area", ep.max_area, ep.min_area, 1e8, "px^2");
+    ep.min_roundness = params.number("min_roundness", ep.min_roundness, 0.0, 1.0);
+    ep.min_contrast = params.number("min_contrast", ep.min_contrast, 0.0, 255.0, "grey");
+    ep.max_candidates =
+        static_cast<int>(params.integer("max_candidates", ep.max_candidates, 1, 4096));
     TrackerParams tp;
-    pnh.param("history_span", tp.history_span, tp.history_span);
-    pnh.param("history_capacity", tp.history_capacity, tp.history_capacity);
-    pnh.param("match_gate", tp.match_gate, tp.match_gate);
-    pnh.param("max_size_ratio", tp.max_size_ratio, tp.max_size_ratio);
-    pnh.param("min_run", tp.min_run, tp.min_run);
-    pnh.param("score_threshold", tp.score_threshold, tp.score_threshold);
-    pnh.param("max_tracks", tp.max_tracks, tp.max_tracks);
-    try {
-      extractor_ = std::make_unique<CandidateExtractor>(ep);
-      tracker_ = std::make_unique<LightTracker>(tp);
-    } catch (const std::invalid_argument& e) {
-      NODELET_FATAL("light_detector: bad parameter: %s; the detector stays inactive", e.what());
-      return;
+    tp.history_span = params.number("history_span", tp.history_span, 0.5, 60.0, "s");
+    tp.history_capacity =
+        static_cast<int>(params.integer("history_capacity", tp.history_capacity, 8, 4096));
+    tp.match_gate = params.number("match_gate", tp.match_gate, Range::aboveTo(0.0, M_PI), "rad");
+    tp.max_size_ratio = params.number("max_size_ratio", tp.max_size_ratio, 1.0, 100.0);
+    tp.min_run = params.number("min_run", tp.min_run, 0.0, 1.0, "s");
+    tp.score_threshold =
+        static_cast<int>(params.integer("score_threshold", tp.score_threshold, 1, 1000));
+    tp.max_tracks = static_cast<int>(params.integer("max_tracks", tp.max_tracks, 1, 1024));
+    extractor_ = std::make_unique<CandidateExtractor>(ep);
+    tracker_ = std::make_unique<LightTracker>(tp);
+    // Diagnostics: image rate, rejected images, and what the tracker holds.
+    min_rate_ = params.number("diagnostics/min_rate", 5.0, Range::aboveTo(0.0, 1000.0), "Hz");
+    max_rate_ = params.number("diagnostics/max_rate", 60.0, min_rate_, 1000.0, "Hz");
+    // Thresholds under dynamic_reconfigure, starting from the parameters read above; the
+    // server reads and writes its own keys (the ones above) in this namespace.
+    for (const auto& description : LightDetectorConfig::__getParamDescriptions__()) {
+      params.markRead(description->name);
     }
-    // Thresholds under dynamic_reconfigure, starting from the parameters read above.
     reconfigure_ =
         std::make_unique<dynamic_reconfigure::Server<LightDetectorConfig>>(reconfigure_mutex_, pnh);
     LightDetectorConfig initial;
@@ -82,20 +102,8 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     }
     reconfigure_->setCallback(
         [this](LightDetectorConfig& config, uint32_t) { onReconfigure(config); });
-    // Diagnostics: image rate, rejected images, and what the tracker holds.
-    double min_rate = 5.0;
-    double max_rate = 60.0;
-    pnh.param("diagnostics/min_rate", min_rate, min_rate);
-    pnh.param("diagnostics/max_rate", max_rate, max_rate);
-    if (!(min_rate > 0.0 && max_rate >= min_rate && max_rate <= 1000.0)) {
-      NODELET_FATAL(
-          "light_detector: diagnostics/min_rate, max_rate = %g, %g Hz must satisfy "
-          "0 < min <= max <= 1000; the detector stays inactive",
-          min_rate, max_rate);
-      return;
-    }
-    min_rate_ = min_rate;
-    max_rate_ = max_rate;
+    // The updater reads ~diagnostic_period itself.
+    params.markRead("diagnostic_period");
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     updater_->setHardwareID("upward camera light detector");
     rate_status_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
@@ -119,6 +127,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     debug_pub_ = it_->advertise("light_debug", 1);
     frustum_pub_ = nh.advertise<visualization_msgs::Marker>("camera_frustum", 1, true);
     sub_ = it_->subscribeCamera("image_raw", 2, &LightDetectorNodelet::onImage, this);
+    endurance_common::warnUnread(params, getName());
   }
 
   void onReconfigure(const LightDetectorConfig& config) {

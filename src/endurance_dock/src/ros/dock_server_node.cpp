@@ -24,6 +24,8 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <tf2/utils.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -37,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_dock/docking_state_machine.h"
 #include "endurance_dock/ros/markers.h"
 
@@ -49,67 +52,66 @@ class DockServer {
         tf_listener_(tf_buffer_),
         server_(
             nh, name, [this](const endurance_msgs::DockGoalConstPtr& g) { execute(g); }, false) {
+    using endurance_common::Range;
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh);
+    // The ranges of DockParams::validate() (and of its spiral, lateral and vertical parts); the
+    // fields that depend on each other are checked against the values read before them.
     DockParams p;
-    pnh.param("ice_depth", p.ice_depth, p.ice_depth);
-    pnh.param("light_depth", p.light_depth, p.light_depth);
-    pnh.param("surface_depth", p.surface_depth, p.surface_depth);
-    pnh.param("descend_depth", p.descend_depth, p.descend_depth);
-    pnh.param("search_speed", p.search_speed, p.search_speed);
-    pnh.param("waypoint_tolerance", p.waypoint_tolerance, p.waypoint_tolerance);
-    pnh.param("lost_timeout", p.lost_timeout, p.lost_timeout);
-    pnh.param("spiral/camera_fov", p.spiral.camera_fov, p.spiral.camera_fov);
-    pnh.param("spiral/overlap", p.spiral.overlap, p.spiral.overlap);
-    pnh.param("spiral/min_arm_spacing", p.spiral.min_arm_spacing, p.spiral.min_arm_spacing);
-    pnh.param("spiral/max_arm_spacing", p.spiral.max_arm_spacing, p.spiral.max_arm_spacing);
-    pnh.param("spiral/drift_fraction", p.spiral.drift_fraction, p.spiral.drift_fraction);
-    pnh.param("spiral/drift_sigmas", p.spiral.drift_sigmas, p.spiral.drift_sigmas);
-    pnh.param("spiral/min_radius", p.spiral.min_radius, p.spiral.min_radius);
-    pnh.param("spiral/max_radius", p.spiral.max_radius, p.spiral.max_radius);
-    pnh.param("spiral/restart_growth", p.spiral.restart_growth, p.spiral.restart_growth);
-    pnh.param("spiral/max_spirals", p.spiral.max_spirals, p.spiral.max_spirals);
-    pnh.param("spiral/waypoint_spacing", p.spiral.waypoint_spacing, p.spiral.waypoint_spacing);
-    pnh.param("lateral/kp", p.lateral.kp, p.lateral.kp);
-    pnh.param("lateral/kd", p.lateral.kd, p.lateral.kd);
-    pnh.param("lateral/max_speed", p.lateral.max_speed, p.lateral.max_speed);
-    pnh.param("lateral/mount_yaw", p.lateral.mount_yaw, p.lateral.mount_yaw);
-    pnh.param("vertical/kp", p.vertical.kp, p.vertical.kp);
-    pnh.param("vertical/ki", p.vertical.ki, p.vertical.ki);
-    pnh.param("vertical/kd", p.vertical.kd, p.vertical.kd);
-    pnh.param("vertical/max_speed", p.vertical.max_speed, p.vertical.max_speed);
-    pnh.param("vertical/centre_gate", p.vertical.centre_gate, p.vertical.centre_gate);
-    pnh.param("hole_x", hole_.x(), 0.0);
-    pnh.param("hole_y", hole_.y(), 0.0);
-    pnh.param("map_frame", map_frame_, map_frame_);
-    pnh.param("hole_frame", hole_frame_, hole_frame_);
-    pnh.param("hole_tf_timeout", hole_tf_timeout_, hole_tf_timeout_);
-    pnh.param("hold_after", hold_after_, hold_after_);
-    pnh.param("control_rate", rate_, 10.0);
-    pnh.param("light_timeout", light_timeout_, 1.0);
-    pnh.param("odom_timeout", odom_timeout_, 1.0);
-    if (!(rate_ >= 1.0 && rate_ <= 100.0)) {
-      throw std::invalid_argument("~control_rate = " + std::to_string(rate_) +
-                                  " Hz is outside [1, 100]");
-    }
-    if (!(light_timeout_ > 0.0 && light_timeout_ <= 10.0)) {
-      throw std::invalid_argument("~light_timeout must be in (0, 10] s");
-    }
-    if (!(odom_timeout_ > 0.0 && odom_timeout_ <= 10.0)) {
-      throw std::invalid_argument("~odom_timeout must be in (0, 10] s");
-    }
-    if (!hole_.allFinite()) {
-      throw std::invalid_argument("~hole_x, ~hole_y must be finite");
-    }
-    if (map_frame_.empty() || hole_frame_.empty()) {
-      throw std::invalid_argument("~map_frame and ~hole_frame must be frame names (non-empty)");
-    }
-    if (!(hole_tf_timeout_ >= 0.0 && hole_tf_timeout_ <= 10.0)) {
-      throw std::invalid_argument("~hole_tf_timeout = " + std::to_string(hole_tf_timeout_) +
-                                  " s is outside [0, 10]");
-    }
-    if (!(hold_after_ >= 0.0 && hold_after_ <= 60.0)) {
-      throw std::invalid_argument("~hold_after = " + std::to_string(hold_after_) +
-                                  " s is outside [0, 60]");
-    }
+    p.ice_depth = params.number("ice_depth", p.ice_depth, Range::aboveTo(0.0, 50.0), "m");
+    p.surface_depth = params.number("surface_depth", p.surface_depth,
+                                    Range{0.0, p.ice_depth, false, true}, "m (below ice_depth)");
+    p.light_depth =
+        params.number("light_depth", p.light_depth, Range{-10.0, p.surface_depth, false, true},
+                      "m (above surface_depth)");
+    p.descend_depth = params.number("descend_depth", p.descend_depth,
+                                    Range::aboveTo(p.ice_depth, 1000.0), "m (below ice_depth)");
+    p.search_speed = params.number("search_speed", p.search_speed, Range::aboveTo(0.0, 3.0), "m/s");
+    p.waypoint_tolerance =
+        params.number("waypoint_tolerance", p.waypoint_tolerance, Range::aboveTo(0.0, 10.0), "m");
+    p.lost_timeout = params.number("lost_timeout", p.lost_timeout, Range::aboveTo(0.0, 600.0), "s");
+    SpiralParams& sp = p.spiral;
+    sp.camera_fov =
+        params.number("spiral/camera_fov", sp.camera_fov, Range{0.01, 3.0, true, true}, "rad");
+    sp.overlap = params.number("spiral/overlap", sp.overlap, 0.0, 0.9);
+    sp.max_arm_spacing = params.number("spiral/max_arm_spacing", sp.max_arm_spacing,
+                                       Range::aboveTo(0.0, 100.0), "m");
+    sp.min_arm_spacing =
+        params.number("spiral/min_arm_spacing", sp.min_arm_spacing,
+                      Range::aboveTo(0.0, sp.max_arm_spacing), "m (at most max_arm_spacing)");
+    sp.drift_fraction = params.number("spiral/drift_fraction", sp.drift_fraction, 0.0, 0.2);
+    sp.drift_sigmas = params.number("spiral/drift_sigmas", sp.drift_sigmas, 1.0, 10.0);
+    sp.max_radius =
+        params.number("spiral/max_radius", sp.max_radius, Range::aboveTo(0.0, 1000.0), "m");
+    sp.min_radius = params.number("spiral/min_radius", sp.min_radius,
+                                  Range::aboveTo(0.0, sp.max_radius), "m (at most max_radius)");
+    sp.restart_growth = params.number("spiral/restart_growth", sp.restart_growth, 1.0, 10.0);
+    sp.max_spirals = static_cast<int>(params.integer("spiral/max_spirals", sp.max_spirals, 1, 20));
+    sp.waypoint_spacing =
+        params.number("spiral/waypoint_spacing", sp.waypoint_spacing, 0.05, 10.0, "m");
+    LateralParams& lat = p.lateral;
+    lat.kp = params.number("lateral/kp", lat.kp, 0.0, 100.0, "m/s per rad");
+    lat.kd = params.number("lateral/kd", lat.kd, 0.0, 100.0, "m/s per rad/s");
+    lat.max_speed =
+        params.number("lateral/max_speed", lat.max_speed, Range::aboveTo(0.0, 5.0), "m/s");
+    lat.mount_yaw =
+        params.number("lateral/mount_yaw", lat.mount_yaw, -2.0 * M_PI, 2.0 * M_PI, "rad");
+    VerticalParams& ver = p.vertical;
+    ver.kp = params.number("vertical/kp", ver.kp, 0.0, 100.0, "m/s per m");
+    ver.ki = params.number("vertical/ki", ver.ki, 0.0, 100.0, "m/s per m s");
+    ver.kd = params.number("vertical/kd", ver.kd, 0.0, 100.0, "m/s per m/s");
+    ver.max_speed =
+        params.number("vertical/max_speed", ver.max_speed, Range::aboveTo(0.0, 5.0), "m/s");
+    ver.centre_gate =
+        params.number("vertical/centre_gate", ver.centre_gate, Range::aboveTo(0.0, 1.0), "rad");
+    hole_.x() = params.number("hole_x", 0.0, Range::any(), "m");
+    hole_.y() = params.number("hole_y", 0.0, Range::any(), "m");
+    map_frame_ = params.frame("map_frame", map_frame_);
+    hole_frame_ = params.frame("hole_frame", hole_frame_);
+    hole_tf_timeout_ = params.number("hole_tf_timeout", hole_tf_timeout_, 0.0, 10.0, "s");
+    hold_after_ = params.number("hold_after", hold_after_, 0.0, 60.0, "s");
+    rate_ = params.number("control_rate", 10.0, 1.0, 100.0, "Hz");
+    light_timeout_ = params.number("light_timeout", 1.0, Range::aboveTo(0.0, 10.0), "s");
+    odom_timeout_ = params.number("odom_timeout", 1.0, Range::aboveTo(0.0, 10.0), "s");
     params_ = p;
     sm_ = std::make_unique<DockingStateMachine>(p);  // throws naming the bad field
     cmd_pub_ = nh_.advertise<endurance_msgs::VelocitySetpoint>("cmd/velocity", 10);
@@ -119,16 +121,16 @@ class DockServer {
     planned_pub_ = pnh.advertise<nav_msgs::Path>("planned_spiral", 1, true);
     flown_pub_ = pnh.advertise<nav_msgs::Path>("flown_path", 1, true);
     markers_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+    endurance_common::warnUnread(params, ros::this_node::getName());
     server_.start();  // last: everything it uses exists
   }
 
  private:
   void odomCb(const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto& q = m->pose.pose.orientation;
     in_.position = Eigen::Vector2d(m->pose.pose.position.x, m->pose.pose.position.y);
     in_.depth = -m->pose.pose.position.z;
-    in_.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    in_.yaw = tf2::getYaw(m->pose.pose.orientation);
     odom_time_ = ros::Time::now();
     have_odom_ = true;
   }
@@ -201,9 +203,7 @@ class DockServer {
       for (const Eigen::Vector2d& p : path) {
         geometry_msgs::PoseStamped ps;
         ps.header = msg.header;
-        ps.pose.position.x = p.x();
-        ps.pose.position.y = p.y();
-        ps.pose.position.z = -in.depth;
+        ps.pose.position = tf2::toMsg(Eigen::Vector3d(p.x(), p.y(), -in.depth));
         ps.pose.orientation.w = 1.0;
         msg.poses.push_back(ps);
       }
@@ -216,9 +216,7 @@ class DockServer {
       flown_.header.frame_id = map_frame_;
       geometry_msgs::PoseStamped ps;
       ps.header = flown_.header;
-      ps.pose.position.x = here.x();
-      ps.pose.position.y = here.y();
-      ps.pose.position.z = here.z();
+      ps.pose.position = tf2::toMsg(here);
       ps.pose.orientation.w = 1.0;
       flown_.poses.push_back(ps);
       flown_pub_.publish(flown_);
@@ -458,9 +456,12 @@ int main(int argc, char** argv) {
   std::unique_ptr<endurance_dock::DockServer> server;
   try {
     server = std::make_unique<endurance_dock::DockServer>(nh, pnh, "dock");
-  } catch (const std::invalid_argument& e) {
-    ROS_FATAL("dock_server: bad parameter: %s", e.what());
-    return 1;
+  } catch (const std::exception& e) {
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "docking action server", e);
+    } catch (const std::exception&) {
+      return 1;  // logged and on /diagnostics
+    }
   }
   ros::AsyncSpinner spinner(2);  // callbacks keep flowing while the action executes
   spinner.start();

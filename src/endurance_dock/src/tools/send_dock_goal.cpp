@@ -10,56 +10,65 @@
 #include <endurance_msgs/DockAction.h>
 #include <ros/ros.h>
 
+#include <boost/program_options.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <string>
+#include <vector>
 
-namespace {
-
-void usage() {
-  std::fprintf(stderr,
-               "usage: send_dock_goal [--mode ascend|descend] [--search-radius M] "
-               "[--max-spirals N] [--target-depth M] [--server-wait S]\n");
-}
-
-}  // namespace
+namespace po = boost::program_options;
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "send_dock_goal", ros::init_options::AnonymousName);
   endurance_msgs::DockGoal goal;
   goal.mode = endurance_msgs::DockGoal::MODE_ASCEND;
-  double server_wait = 30.0;  // [s]
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "send_dock_goal: missing value after %s\n", a.c_str());
-      usage();
-      return 2;
-    }
-    const std::string v = argv[++i];
-    try {
-      if (a == "--mode" && (v == "ascend" || v == "descend")) {
-        goal.mode = v == "ascend" ? endurance_msgs::DockGoal::MODE_ASCEND
-                                  : endurance_msgs::DockGoal::MODE_DESCEND;
-      } else if (a == "--search-radius") {
-        goal.search_radius_max = std::stod(v);
-      } else if (a == "--max-spirals") {
-        goal.max_spirals = static_cast<uint32_t>(std::stoul(v));
-      } else if (a == "--target-depth") {
-        goal.target_depth = std::stod(v);
-      } else if (a == "--server-wait") {
-        server_wait = std::stod(v);
-      } else {
-        std::fprintf(stderr, "send_dock_goal: unknown option or value: %s %s\n", a.c_str(),
-                     v.c_str());
-        usage();
-        return 2;
-      }
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "send_dock_goal: bad value '%s' for %s\n", v.c_str(), a.c_str());
-      return 2;
-    }
+  std::string mode = "ascend";
+  double search_radius = goal.search_radius_max;  // [m]
+  long max_spirals = 0;                     // a signed reader: "-1" must not wrap to a huge count
+  double target_depth = goal.target_depth;  // [m]
+  double server_wait = 30.0;                // [s]
+  po::options_description options("usage: send_dock_goal [options]");
+  options.add_options()                                                                  //
+      ("mode", po::value(&mode)->value_name("ascend|descend"), "docking mode (ascend)")  //
+      ("search-radius", po::value(&search_radius)->value_name("M"),
+       "largest spiral radius [m] (0: the server's)")                                         //
+      ("max-spirals", po::value(&max_spirals)->value_name("N"), "spirals (0: the server's)")  //
+      ("target-depth", po::value(&target_depth)->value_name("M"), "DESCEND stop depth [m]")   //
+      ("server-wait", po::value(&server_wait)->value_name("S"),
+       "wait for the action server [s], (0, 3600]");
+  // ros::init has taken the remappings out of argv; every remaining word is an option or value.
+  try {
+    po::variables_map vm;
+    po::store(
+        po::command_line_parser(argc, argv)
+            .options(options)
+            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
+            .run(),
+        vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::fprintf(stderr, "send_dock_goal: %s\n", e.what());
+    std::cerr << options;
+    return 2;
   }
+  if (mode != "ascend" && mode != "descend") {
+    std::fprintf(stderr, "send_dock_goal: --mode must be ascend or descend, got '%s'\n",
+                 mode.c_str());
+    std::cerr << options;
+    return 2;
+  }
+  goal.mode = mode == "ascend" ? endurance_msgs::DockGoal::MODE_ASCEND
+                               : endurance_msgs::DockGoal::MODE_DESCEND;
+  goal.search_radius_max = search_radius;
+  if (max_spirals < 0 || max_spirals > static_cast<long>(UINT32_MAX)) {
+    std::fprintf(stderr, "send_dock_goal: --max-spirals must be a count >= 0, got %ld\n",
+                 max_spirals);
+    return 2;
+  }
+  goal.max_spirals = static_cast<uint32_t>(max_spirals);
+  goal.target_depth = target_depth;
   if (!(server_wait > 0.0 && server_wait <= 3600.0)) {
     std::fprintf(stderr, "send_dock_goal: --server-wait must be in (0, 3600] s\n");
     return 2;
