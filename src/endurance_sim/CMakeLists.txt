@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
+  endurance_common
   endurance_msgs
   geometry_msgs
   nav_msgs
@@ -15,6 +16,8 @@ find_package(catkin REQUIRED COMPONENTS
   rosgraph_msgs
   sensor_msgs
   std_msgs
+  tf2
+  tf2_eigen
   tf2_ros
   visualization_msgs
 )
@@ -25,13 +28,14 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(benchmark QUIET)
+find_package(Boost REQUIRED COMPONENTS program_options)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_emulators
-  CATKIN_DEPENDS endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
-                 tf2_ros visualization_msgs
+  CATKIN_DEPENDS endurance_common endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs
+                 sensor_msgs std_msgs tf2 tf2_eigen tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -50,6 +54,9 @@ add_library(${PROJECT_NAME}_core
   src/world_mesh.cpp
   src/yaml_field.cpp
 )
+# endurance_common/params.h (ROS-free) checks the config ranges; it is found on the catkin include
+# path, and the core still includes no ROS header.
+target_include_directories(${PROJECT_NAME}_core SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 
 # Thin ROS wrapper: the lake_sim node (owns /clock).

@@ -15,9 +15,11 @@
 
   <build_depend>eigen</build_depend>
   <build_export_depend>eigen</build_export_depend>
+  <depend>boost</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
   <depend>roscpp</depend>
+  <depend>endurance_common</depend>
   <depend>endurance_driver</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -25,6 +27,8 @@
   <depend>rosgraph_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
 

@@ -11,7 +11,7 @@ target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
 
 # Writes N frames of a scripted ascent and their labels (`stamp,u,v`) to a directory.
 add_executable(render_frames tools/render_frames.cpp)
-target_link_libraries(render_frames ${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
+target_link_libraries(render_frames ${PROJECT_NAME}_camera ${OpenCV_LIBRARIES} Boost::program_options)
 
 install(TARGETS ${PROJECT_NAME}_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -3,18 +3,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "endurance_common/params.h"
 #include "endurance_sim/yaml_field.h"
 
 namespace endurance_sim {
 
 namespace {
 
+// endurance_common's range check, as a ConfigError naming the source and the field.
 void checkRange(const std::string& source, const std::string& field, double value, double min,
-                double max, const std::string& unit) {
-  if (!std::isfinite(value) || value < min || value > max) {
-    throw ConfigError(source + ": field '" + field + "': expected a number in [" +
-                      std::to_string(min) + ", " + std::to_string(max) + "] " + unit + ", got " +
-                      std::to_string(value));
+                double max, const std::string& unit, const std::string& note = "") {
+  try {
+    endurance_common::checkRange("'" + field + "'", value, min, max, unit);
+  } catch (const endurance_common::ParamError& e) {
+    throw ConfigError(source + ": field " + e.what() + note);
   }
 }
 
@@ -56,11 +58,12 @@ SimConfig SimConfig::load(const std::string& path) {
 
 void SimConfig::validate(const std::string& source) const {
   checkRange(source, "physics_rate", physics_rate, 100.0, 2000.0, "Hz");
-  checkRange(source, "real_time_factor", real_time_factor, 0.0, 100.0, "(0 = as fast as possible)");
-  checkRange(source, "ground_truth_rate", ground_truth_rate, 1.0, physics_rate,
-             "Hz (at most physics_rate)");
-  checkRange(source, "contacts_rate", contacts_rate, 0.1, physics_rate,
-             "Hz (at most physics_rate)");
+  checkRange(source, "real_time_factor", real_time_factor, 0.0, 100.0, "",
+             " (0 = as fast as possible)");
+  checkRange(source, "ground_truth_rate", ground_truth_rate, 1.0, physics_rate, "Hz",
+             " (at most physics_rate)");
+  checkRange(source, "contacts_rate", contacts_rate, 0.1, physics_rate, "Hz",
+             " (at most physics_rate)");
   checkRange(source, "command_timeout", command_timeout, 0.01, 10.0, "s");
   checkRange(source, "contact.stiffness", contact.stiffness, 1.0e4, 1.0e7, "N/m");
   checkRange(source, "contact.damping_ratio", contact.damping_ratio, 0.0, 10.0, "");

@@ -4,14 +4,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "endurance_common/params.h"
+
 namespace endurance_sim {
 
 namespace {
 
 std::string formatRange(double min, double max, const std::string& unit) {
-  std::ostringstream s;
-  s << "[" << min << ", " << max << "]" << (unit.empty() ? "" : " ") << unit;
-  return s.str();
+  return endurance_common::Range::closed(min, max).str(unit);
 }
 
 }  // namespace
@@ -94,7 +94,7 @@ double YamlField::asDouble(double min, double max, const std::string& unit) cons
   } catch (const YAML::Exception&) {
     fail(expected);
   }
-  if (!std::isfinite(value) || value < min || value > max) {
+  if (!endurance_common::Range::closed(min, max).contains(value)) {
     fail(expected);
   }
   return value;

@@ -14,8 +14,10 @@
 
 #include <sys/stat.h>
 
+#include <boost/program_options.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -25,6 +27,8 @@
 #include <string>
 
 #include "endurance_sim/camera/upward_camera_renderer.h"
+
+namespace po = boost::program_options;
 
 namespace {
 
@@ -44,55 +48,42 @@ struct Options {
   double blink_max = 2.0;  // [Hz]
   int width = 640;
   int height = 480;
-  unsigned seed = 1;
+  long seed = 1;  // signed: "-1" is refused, not wrapped
   std::string format = "png";
 };
 
-void usage() {
-  std::cerr << "usage: render_frames --out DIR [--ascents N] [--frames N | --duration S] "
-               "[--rate HZ] [--blink-min HZ] [--blink-max HZ] [--width W] [--height H] "
-               "[--seed S] [--format png|pgm]\n";
+po::options_description optionsOf(Options* o) {
+  po::options_description options("usage: render_frames --out DIR [options]");
+  options.add_options()                                                              //
+      ("out", po::value(&o->out)->value_name("DIR"), "output directory (required)")  //
+      ("ascents", po::value(&o->ascents)->value_name("N"), "ascents, [1, 1000]")     //
+      ("frames", po::value(&o->frames)->value_name("N"),
+       "frames per ascent, [0, 100000] (0: from --duration)")                          //
+      ("duration", po::value(&o->duration)->value_name("S"), "ascent [s], (0, 3600]")  //
+      ("rate", po::value(&o->rate)->value_name("HZ"),
+       "camera rate [Hz], [0, 500] (0 = 6 and 30 Hz alternately)")                     //
+      ("blink-min", po::value(&o->blink_min)->value_name("HZ"), "slowest blink [Hz]")  //
+      ("blink-max", po::value(&o->blink_max)->value_name("HZ"), "fastest blink [Hz]")  //
+      ("width", po::value(&o->width)->value_name("W"), "[px], [16, 8192]")             //
+      ("height", po::value(&o->height)->value_name("H"), "[px], [16, 8192]")           //
+      ("seed", po::value(&o->seed)->value_name("S"), "random seed, >= 0")              //
+      ("format", po::value(&o->format)->value_name("png|pgm"), "image format");
+  return options;
 }
 
 bool parse(int argc, char** argv, Options* o, std::string* error) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) {
-      *error = "missing value after " + a;
-      return false;
-    }
-    const std::string v = argv[++i];
-    try {
-      if (a == "--out") {
-        o->out = v;
-      } else if (a == "--ascents") {
-        o->ascents = std::stoi(v);
-      } else if (a == "--frames") {
-        o->frames = std::stoi(v);
-      } else if (a == "--duration") {
-        o->duration = std::stod(v);
-      } else if (a == "--rate") {
-        o->rate = std::stod(v);
-      } else if (a == "--blink-min") {
-        o->blink_min = std::stod(v);
-      } else if (a == "--blink-max") {
-        o->blink_max = std::stod(v);
-      } else if (a == "--width") {
-        o->width = std::stoi(v);
-      } else if (a == "--height") {
-        o->height = std::stoi(v);
-      } else if (a == "--seed") {
-        o->seed = static_cast<unsigned>(std::stoul(v));
-      } else if (a == "--format") {
-        o->format = v;
-      } else {
-        *error = "unknown option " + a;
-        return false;
-      }
-    } catch (const std::exception&) {
-      *error = "bad value '" + v + "' for " + a;
-      return false;
-    }
+  try {
+    po::variables_map vm;
+    po::store(
+        po::command_line_parser(argc, argv)
+            .options(optionsOf(o))
+            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
+            .run(),
+        vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    *error = e.what();
+    return false;
   }
   if (o->out.empty()) {
     *error = "--out DIR is required";
@@ -108,6 +99,8 @@ bool parse(int argc, char** argv, Options* o, std::string* error) {
     *error = "--blink-min/--blink-max must satisfy 0 < min <= max <= 20 Hz";
   } else if (o->width < 16 || o->width > 8192 || o->height < 16 || o->height > 8192) {
     *error = "--width/--height must be in [16, 8192]";
+  } else if (o->seed < 0 || o->seed > static_cast<long>(UINT32_MAX)) {
+    *error = "--seed must be in [0, 4294967295]";
   } else if (o->format != "png" && o->format != "pgm") {
     *error = "--format must be png or pgm";
   }
@@ -122,15 +115,14 @@ int main(int argc, char** argv) {
   Options o;
   std::string error;
   if (!parse(argc, argv, &o, &error)) {
-    std::cerr << "render_frames: " << error << "\n";
-    usage();
+    std::cerr << "render_frames: " << error << "\n" << optionsOf(&o);
     return 2;
   }
   if (!makeDir(o.out)) {
     std::cerr << "render_frames: cannot create " << o.out << ": " << std::strerror(errno) << "\n";
     return 1;
   }
-  std::mt19937 rng(o.seed);
+  std::mt19937 rng(static_cast<unsigned>(o.seed));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int a = 0; a < o.ascents; ++a) {
     const double rate = o.rate > 0.0 ? o.rate : (a % 2 == 0 ? 6.0 : 30.0);
@@ -145,7 +137,7 @@ int main(int argc, char** argv) {
     SceneSpec scene;
     scene.blink_hz = o.blink_min + (o.blink_max - o.blink_min) * unit(rng);
     scene.blink_phase = unit(rng);  // the lamp's clock is not the camera's
-    scene.seed = o.seed * 1000u + static_cast<unsigned>(a);
+    scene.seed = static_cast<unsigned>(o.seed) * 1000u + static_cast<unsigned>(a);
     UpwardCameraRenderer renderer(cam, scene);
 
     char dir[4096];

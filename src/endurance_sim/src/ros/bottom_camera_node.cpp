@@ -17,13 +17,15 @@
 #include <sensor_msgs/Image.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Header.h>
+#include <tf2/utils.h>
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_sim/camera/bottom_camera_renderer.h"
-#include "endurance_sim/config_error.h"
 
 namespace endurance_sim {
 namespace {
@@ -32,42 +34,30 @@ class BottomCameraNode {
  public:
   BottomCameraNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
-  bool init() {
-    std::string world_file;
-    if (!pnh_.getParam("world_file", world_file) || world_file.empty()) {
-      ROS_FATAL("bottom_camera: parameter '%s' is missing: expected a path to the lake world YAML",
-                pnh_.resolveName("world_file").c_str());
-      return false;
-    }
+  // Throws naming the parameter and its range.
+  void init() {
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh_);
+    const std::string world_file =
+        params.requiredText("world_file", "a path to the lake world YAML");
+    // The ranges of BottomCameraSpec::validate().
     camera::BottomCameraSpec spec;
-    pnh_.param("width", spec.width, spec.width);
-    pnh_.param("height", spec.height, spec.height);
-    pnh_.param("horizontal_fov", spec.horizontal_fov, spec.horizontal_fov);
-    pnh_.param("led_gain", spec.led_gain, spec.led_gain);
-    pnh_.param("led_beam_exponent", spec.led_beam_exponent, spec.led_beam_exponent);
-    pnh_.param("attenuation", spec.attenuation, spec.attenuation);
-    pnh_.param("ambient", spec.ambient, spec.ambient);
-    pnh_.param("noise", spec.noise, spec.noise);
-    pnh_.param("texture_scale", spec.texture_scale, spec.texture_scale);
-    pnh_.param("camera_offset", camera_offset_, camera_offset_);
-    pnh_.param<std::string>("frame_id", frame_id_, "sonde_camera_optical_frame");
-    int seed = 1;
-    pnh_.param("seed", seed, seed);
-    if (!(std::isfinite(camera_offset_) && camera_offset_ >= 0.0 && camera_offset_ <= 2.0)) {
-      ROS_FATAL("bottom_camera: parameter '~camera_offset' = %g outside [0, 2] m", camera_offset_);
-      return false;
-    }
+    spec.width = static_cast<int>(params.integer("width", spec.width, 16, 8192));
+    spec.height = static_cast<int>(params.integer("height", spec.height, 16, 8192));
+    spec.horizontal_fov = params.number("horizontal_fov", spec.horizontal_fov, 0.1, 2.6, "rad");
+    spec.led_gain = params.number("led_gain", spec.led_gain, 0.0, 100.0);
+    spec.led_beam_exponent = params.number("led_beam_exponent", spec.led_beam_exponent, 0.0, 50.0);
+    spec.attenuation = params.number("attenuation", spec.attenuation, 0.0, 10.0, "1/m");
+    spec.ambient = params.number("ambient", spec.ambient, 0.0, 1.0);
+    spec.noise = params.number("noise", spec.noise, 0.0, 100.0, "counts");
+    spec.texture_scale = params.number("texture_scale", spec.texture_scale, 0.01, 100.0, "m");
+    camera_offset_ = params.number("camera_offset", camera_offset_, 0.0, 2.0, "m");
+    frame_id_ = params.frame("frame_id", "sonde_camera_optical_frame");
+    const long seed = params.integer("seed", 1, 0, 1L << 31);
     const std::string error = spec.validate();
     if (!error.empty()) {
-      ROS_FATAL("bottom_camera: %s (private parameter of the same name)", error.c_str());
-      return false;
+      throw std::invalid_argument(error + " (private parameter of the same name)");
     }
-    try {
-      world_ = std::make_unique<LakeWorld>(LakeWorld::load(world_file));
-    } catch (const ConfigError& e) {
-      ROS_FATAL("bottom_camera: %s", e.what());
-      return false;
-    }
+    world_ = std::make_unique<LakeWorld>(LakeWorld::load(world_file));
     renderer_ = std::make_unique<camera::BottomCameraRenderer>(spec, *world_,
                                                                static_cast<std::uint32_t>(seed));
     image_pub_ = nh_.advertise<sensor_msgs::Image>("sonde/camera/image_raw", 5);
@@ -79,7 +69,7 @@ class BottomCameraNode {
     trigger_sub_ = nh_.subscribe("sonde/image_trigger", 20, &BottomCameraNode::onTrigger, this);
     ROS_INFO("bottom_camera: %dx%d, %.2f rad wide, on sonde/image_trigger", spec.width, spec.height,
              spec.horizontal_fov);
-    return true;
+    endurance_common::warnUnread(params, "bottom_camera");
   }
 
  private:
@@ -89,8 +79,7 @@ class BottomCameraNode {
   }
 
   void onVehicle(const nav_msgs::Odometry::ConstPtr& msg) {
-    const auto& q = msg->pose.pose.orientation;
-    yaw_ = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    yaw_ = tf2::getYaw(msg->pose.pose.orientation);
   }
 
   void onLed(const std_msgs::Bool::ConstPtr& msg) { led_on_ = msg->data; }
@@ -149,8 +138,14 @@ class BottomCameraNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bottom_camera");
   endurance_sim::BottomCameraNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-  if (!node.init()) {
-    return 1;
+  try {
+    node.init();
+  } catch (const std::exception& e) {
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "simulated sonde camera", e);
+    } catch (const std::exception&) {
+      return 1;  // logged and on /diagnostics
+    }
   }
   ros::spin();
   return 0;

@@ -9,6 +9,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
+#include <tf2_eigen/tf2_eigen.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -17,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "endurance_sim/config_error.h"
+#include "endurance_common/ros_params.h"
 #include "endurance_sim/emulators/device_models.h"
 #include "endurance_sim/emulators/sample_clock.h"
 #include "endurance_sim/emulators/socket_server.h"
@@ -33,15 +34,26 @@ class DeviceEmulatorsRos {
 
   bool init() {
     try {
-      const std::string world_file = required("world_file", "a path to the lake world YAML");
-      const std::string vehicle_file = required("vehicle_file", "a path to vehicle.yaml");
-      const std::string sensors_file = required("sensors_file", "a path to sim_sensors.yaml");
+      // The files hold the devices' settings (config/sim_sensors.yaml); errors name the
+      // resolved parameter.
+      endurance_common::ParamReader params(endurance_common::paramTree(pnh_),
+                                           pnh_.getNamespace() + "/");
+      const std::string world_file =
+          params.requiredText("world_file", "a path to the lake world YAML");
+      const std::string vehicle_file =
+          params.requiredText("vehicle_file", "a path to vehicle.yaml");
+      const std::string sensors_file =
+          params.requiredText("sensors_file", "a path to sim_sensors.yaml");
       world_ = std::make_shared<const LakeWorld>(LakeWorld::load(world_file));
       config_ = EmulatorConfig::load(sensors_file);
       config_.hull_height = VehicleModel::load(vehicle_file).hull_height;
-    } catch (const ConfigError& e) {
-      ROS_FATAL("device_emulators: %s", e.what());
-      return false;
+      endurance_common::warnUnread(params, "device_emulators");
+    } catch (const std::exception& e) {
+      try {
+        endurance_common::failStartup(ros::this_node::getName(), "device emulators", e);
+      } catch (const std::exception&) {
+        return false;  // logged and on /diagnostics
+      }
     }
     const std::uint32_t seed = config_.seed;
     ahrs_ = std::make_unique<AhrsModel>(config_.ahrs, seed + 1);
@@ -114,15 +126,6 @@ class DeviceEmulatorsRos {
   }
 
  private:
-  std::string required(const std::string& name, const std::string& expected) {
-    std::string value;
-    if (!pnh_.getParam(name, value) || value.empty()) {
-      throw ConfigError("parameter '" + pnh_.resolveName(name) + "' is missing: expected " +
-                        expected);
-    }
-    return value;
-  }
-
   std::vector<TcpServer*> servers() {
     std::vector<TcpServer*> s = {ahrs_server_.get(), dvl_server_.get(), altimeter_server_.get(),
                                  sonde_server_.get(), spooler_server_.get()};
@@ -290,9 +293,7 @@ class DeviceEmulatorsRos {
     geometry_msgs::PointStamped port;
     port.header.stamp = stamp;
     port.header.frame_id = "map";
-    port.point.x = h.port.x();
-    port.point.y = h.port.y();
-    port.point.z = h.port.z();
+    port.point = tf2::toMsg(h.port);
     sonde_truth_pub_.publish(port);
     sensor_msgs::Range height;
     height.header.stamp = stamp;

@@ -4,71 +4,21 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <thread>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_sim/config_error.h"
 #include "endurance_sim/world_mesh.h"
 
 namespace endurance_sim {
 
 namespace {
-
-// Reads an optional double parameter and checks its range; throws ConfigError naming it.
-double doubleParam(const ros::NodeHandle& nh, const std::string& name, double fallback, double min,
-                   double max, const std::string& unit) {
-  if (!nh.hasParam(name)) {
-    return fallback;
-  }
-  double value = 0.0;
-  std::ostringstream expected;
-  expected << "a number in [" << min << ", " << max << "]" << (unit.empty() ? "" : " ") << unit;
-  if (!nh.getParam(name, value) || !std::isfinite(value) || value < min || value > max) {
-    std::string shown = "a value of another type";
-    double v = 0.0;
-    std::string text;
-    if (nh.getParam(name, v)) {
-      shown = std::to_string(v);
-    } else if (nh.getParam(name, text)) {
-      shown = "the string '" + text + "' (write exponents as 5.0e+5 for YAML 1.1)";
-    }
-    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected " + expected.str() +
-                      ", got " + shown);
-  }
-  return value;
-}
-
-std::string stringParam(const ros::NodeHandle& nh, const std::string& name,
-                        const std::string& fallback, const std::string& expected) {
-  if (!nh.hasParam(name)) {
-    if (fallback.empty()) {
-      throw ConfigError("parameter '" + nh.resolveName(name) + "' is missing: expected " +
-                        expected);
-    }
-    return fallback;
-  }
-  std::string value;
-  if (!nh.getParam(name, value) || value.empty()) {
-    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected " + expected);
-  }
-  return value;
-}
-
-bool boolParam(const ros::NodeHandle& nh, const std::string& name, bool fallback) {
-  if (!nh.hasParam(name)) {
-    return fallback;
-  }
-  bool value = fallback;
-  if (!nh.getParam(name, value)) {
-    throw ConfigError("parameter '" + nh.resolveName(name) + "': expected true or false");
-  }
-  return value;
-}
 
 void fillMesh(visualization_msgs::Marker& marker, const ColouredMesh& mesh) {
   marker.type = visualization_msgs::Marker::TRIANGLE_LIST;
@@ -78,11 +28,7 @@ void fillMesh(visualization_msgs::Marker& marker, const ColouredMesh& mesh) {
   marker.colors.reserve(mesh.colours.size());
   float alpha = 1.0f;
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    geometry_msgs::Point p;
-    p.x = mesh.vertices[i].x();
-    p.y = mesh.vertices[i].y();
-    p.z = mesh.vertices[i].z();
-    marker.points.push_back(p);
+    marker.points.push_back(tf2::toMsg(mesh.vertices[i]));
     std_msgs::ColorRGBA c;
     c.r = mesh.colours[i][0];
     c.g = mesh.colours[i][1];
@@ -101,43 +47,43 @@ void fillMesh(visualization_msgs::Marker& marker, const ColouredMesh& mesh) {
 LakeSimRos::LakeSimRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : nh_(nh), private_nh_(private_nh) {}
 
-bool LakeSimRos::readParameters(SimConfig& c) {
-  const ros::NodeHandle& p = private_nh_;
-  c.physics_rate = doubleParam(p, "physics_rate", c.physics_rate, 100.0, 2000.0, "Hz");
-  c.real_time_factor = doubleParam(p, "real_time_factor", c.real_time_factor, 0.0, 100.0,
-                                   "(1 = real time, 0 = as fast as possible)");
-  c.ground_truth_rate =
-      doubleParam(p, "ground_truth_rate", c.ground_truth_rate, 1.0, c.physics_rate, "Hz");
-  c.contacts_rate = doubleParam(p, "contacts_rate", c.contacts_rate, 0.1, c.physics_rate, "Hz");
-  c.command_timeout = doubleParam(p, "command_timeout", c.command_timeout, 0.01, 10.0, "s");
-  c.initial_pose.x = doubleParam(p, "initial_pose/x", c.initial_pose.x, -1.0e5, 1.0e5, "m");
-  c.initial_pose.y = doubleParam(p, "initial_pose/y", c.initial_pose.y, -1.0e5, 1.0e5, "m");
-  c.initial_pose.z = doubleParam(p, "initial_pose/z", c.initial_pose.z, -12000.0, 100.0, "m");
-  c.initial_pose.yaw =
-      doubleParam(p, "initial_pose/yaw", c.initial_pose.yaw, -2 * M_PI, 2 * M_PI, "rad");
+void LakeSimRos::readParameters(endurance_common::ParamReader& p, SimConfig& c) {
+  using endurance_common::Range;
+  c.physics_rate = p.number("physics_rate", c.physics_rate, 100.0, 2000.0, "Hz");
+  c.real_time_factor = p.number("real_time_factor", c.real_time_factor, 0.0, 100.0);
+  c.ground_truth_rate = p.number("ground_truth_rate", c.ground_truth_rate, 1.0, c.physics_rate,
+                                 "Hz (at most physics_rate)");
+  c.contacts_rate =
+      p.number("contacts_rate", c.contacts_rate, 0.1, c.physics_rate, "Hz (at most physics_rate)");
+  c.command_timeout = p.number("command_timeout", c.command_timeout, 0.01, 10.0, "s");
+  c.initial_pose.x = p.number("initial_pose/x", c.initial_pose.x, -1.0e5, 1.0e5, "m");
+  c.initial_pose.y = p.number("initial_pose/y", c.initial_pose.y, -1.0e5, 1.0e5, "m");
+  c.initial_pose.z = p.number("initial_pose/z", c.initial_pose.z, -12000.0, 100.0, "m");
+  c.initial_pose.yaw = p.number("initial_pose/yaw", c.initial_pose.yaw, -2 * M_PI, 2 * M_PI, "rad");
   ContactParams& k = c.contact;
-  k.stiffness = doubleParam(p, "contact/stiffness", k.stiffness, 1.0e4, 1.0e7, "N/m");
-  k.damping_ratio = doubleParam(p, "contact/damping_ratio", k.damping_ratio, 0.0, 10.0, "");
-  k.friction = doubleParam(p, "contact/friction", k.friction, 0.0, 2.0, "");
-  k.slip_velocity = doubleParam(p, "contact/slip_velocity", k.slip_velocity, 1e-4, 1.0, "m/s");
-  k.release_gap = doubleParam(p, "contact/release_gap", k.release_gap, 0.0, 1.0, "m");
-  publish_tf_ = boolParam(p, "publish_tf", false);
-  map_frame_ = stringParam(p, "map_frame", "map", "a frame id");
-  base_frame_ = stringParam(p, "base_frame", "base_link", "a frame id");
-  marker_cell_ = doubleParam(p, "marker_cell", marker_cell_, 2.0, 500.0, "m");
-  near_ice_radius_ = doubleParam(p, "marker_near_ice_radius", near_ice_radius_, 2.0, 1000.0, "m");
-  start_delay_ = doubleParam(p, "start_delay", start_delay_, 0.0, 60.0, "s (wall clock)");
-  c.validate("parameters of " + p.getNamespace());
-  return true;
+  k.stiffness = p.number("contact/stiffness", k.stiffness, 1.0e4, 1.0e7, "N/m");
+  k.damping_ratio = p.number("contact/damping_ratio", k.damping_ratio, 0.0, 10.0);
+  k.friction = p.number("contact/friction", k.friction, 0.0, 2.0);
+  k.slip_velocity = p.number("contact/slip_velocity", k.slip_velocity, 1e-4, 1.0, "m/s");
+  k.release_gap = p.number("contact/release_gap", k.release_gap, 0.0, 1.0, "m");
+  publish_tf_ = p.flag("publish_tf", false);
+  map_frame_ = p.frame("map_frame", "map");
+  base_frame_ = p.frame("base_frame", "base_link");
+  marker_cell_ = p.number("marker_cell", marker_cell_, 2.0, 500.0, "m");
+  near_ice_radius_ = p.number("marker_near_ice_radius", near_ice_radius_, 2.0, 1000.0, "m");
+  start_delay_ = p.number("start_delay", start_delay_, 0.0, 60.0, "s (wall clock)");
+  c.validate("parameters of " + private_nh_.getNamespace());
 }
 
 bool LakeSimRos::init() {
   try {
-    readParameters(config_);
+    // Errors name the resolved parameter (/lake_sim/real_time_factor): several simulators may run.
+    endurance_common::ParamReader params(endurance_common::paramTree(private_nh_),
+                                         private_nh_.getNamespace() + "/");
+    readParameters(params, config_);
     const std::string world_file =
-        stringParam(private_nh_, "world_file", "", "a path to the lake world YAML");
-    const std::string vehicle_file =
-        stringParam(private_nh_, "vehicle_file", "", "a path to vehicle.yaml");
+        params.requiredText("world_file", "a path to the lake world YAML");
+    const std::string vehicle_file = params.requiredText("vehicle_file", "a path to vehicle.yaml");
     world_ = std::make_shared<const LakeWorld>(LakeWorld::load(world_file));
     const VehicleModel model = VehicleModel::load(vehicle_file);
     const InitialPose& pose = config_.initial_pose;
@@ -153,12 +99,13 @@ bool LakeSimRos::init() {
                         " m at that x, y)");
     }
     sim_ = std::make_unique<Simulator>(world_, model, config_);
-  } catch (const ConfigError& e) {
-    ROS_FATAL("lake_sim: %s", e.what());
-    return false;
+    endurance_common::warnUnread(params, "lake_sim");
   } catch (const std::exception& e) {
-    ROS_FATAL("lake_sim: cannot start: %s", e.what());
-    return false;
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "lake simulator", e);
+    } catch (const std::exception&) {
+      return false;  // logged and on /diagnostics
+    }
   }
   const double dt = 1.0 / config_.physics_rate;
   ground_truth_every_ = std::max<std::uint64_t>(
@@ -255,28 +202,17 @@ void LakeSimRos::publishGroundTruth(const ros::Time& stamp) {
   odom.header.stamp = stamp;
   odom.header.frame_id = map_frame_;
   odom.child_frame_id = base_frame_;
-  odom.pose.pose.position.x = s.position.x();
-  odom.pose.pose.position.y = s.position.y();
-  odom.pose.pose.position.z = s.position.z();
-  odom.pose.pose.orientation.w = s.orientation.w();
-  odom.pose.pose.orientation.x = s.orientation.x();
-  odom.pose.pose.orientation.y = s.orientation.y();
-  odom.pose.pose.orientation.z = s.orientation.z();
+  odom.pose.pose.position = tf2::toMsg(s.position);
+  odom.pose.pose.orientation = tf2::toMsg(s.orientation);
   // Twist in the child frame (base_link), as nav_msgs/Odometry specifies.
-  odom.twist.twist.linear.x = s.linear_velocity.x();
-  odom.twist.twist.linear.y = s.linear_velocity.y();
-  odom.twist.twist.linear.z = s.linear_velocity.z();
-  odom.twist.twist.angular.x = s.angular_velocity.x();
-  odom.twist.twist.angular.y = s.angular_velocity.y();
-  odom.twist.twist.angular.z = s.angular_velocity.z();
+  tf2::toMsg(s.linear_velocity, odom.twist.twist.linear);
+  tf2::toMsg(s.angular_velocity, odom.twist.twist.angular);
   ground_truth_pub_.publish(odom);
   if (tf_broadcaster_) {
     geometry_msgs::TransformStamped t;
     t.header = odom.header;
     t.child_frame_id = base_frame_;
-    t.transform.translation.x = s.position.x();
-    t.transform.translation.y = s.position.y();
-    t.transform.translation.z = s.position.z();
+    tf2::toMsg(s.position, t.transform.translation);
     t.transform.rotation = odom.pose.pose.orientation;
     tf_broadcaster_->sendTransform(t);
   }
@@ -367,9 +303,7 @@ void LakeSimRos::publishWorldMarkers() {
   for (const UsblTransponder& u : w.transponders()) {
     visualization_msgs::Marker transponder = base("usbl_transponder");
     transponder.type = visualization_msgs::Marker::SPHERE;
-    transponder.pose.position.x = u.position.x();
-    transponder.pose.position.y = u.position.y();
-    transponder.pose.position.z = u.position.z();
+    transponder.pose.position = tf2::toMsg(u.position);
     // Far from the hole a 0.4 m sphere vanishes in the overview: scale with the distance.
     transponder.scale.x = transponder.scale.y = transponder.scale.z =
         std::max(0.4, 0.01 * (u.position.head<2>() - hc).norm());

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "endurance_common/params.h"
 #include "endurance_sim/lake_world.h"
 #include "endurance_sim/simulator.h"
 
@@ -20,8 +21,8 @@ class LakeSimRos {
  public:
   LakeSimRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
-  // Reads and validates the parameters and files; on error prints a fatal message naming the
-  // parameter or file/field and the allowed range, and returns false.
+  // Reads and validates the parameters and files; on error logs a fatal message naming the
+  // parameter or file/field and the allowed range (and an ERROR diagnostic), and returns false.
   bool init();
   // Steps until ros::ok() turns false.
   void run();
@@ -31,7 +32,7 @@ class LakeSimRos {
   void publishGroundTruth(const ros::Time& stamp);
   void publishContacts(const ros::Time& stamp);
   void publishWorldMarkers();
-  bool readParameters(SimConfig& config);
+  void readParameters(endurance_common::ParamReader& params, SimConfig& config);
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;

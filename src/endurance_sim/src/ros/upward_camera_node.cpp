@@ -40,11 +40,11 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "endurance_common/ros_params.h"
 #include "endurance_sim/camera/upward_camera_renderer.h"
 #include "endurance_sim/lake_world.h"
 
@@ -56,28 +56,6 @@ using camera::CameraSpec;
 using camera::Frame;
 using camera::SceneSpec;
 using camera::UpwardCameraRenderer;
-
-double rangedParam(const ros::NodeHandle& nh, const std::string& name, double fallback, double lo,
-                   double hi, const char* unit) {
-  double v = fallback;
-  nh.param(name, v, fallback);
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    std::ostringstream os;
-    os << "~" << name << " = " << v << " " << unit << " is outside [" << lo << ", " << hi << "]";
-    throw std::invalid_argument(os.str());
-  }
-  return v;
-}
-
-int intParam(const ros::NodeHandle& nh, const std::string& name, int fallback, int lo, int hi) {
-  int v = fallback;
-  nh.param(name, v, fallback);
-  if (v < lo || v > hi) {
-    throw std::invalid_argument("~" + name + " = " + std::to_string(v) + " is outside [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return v;
-}
 
 // Intrinsics from a camera_calibration_parsers YAML (image_width, image_height, camera_matrix).
 void loadCalibration(const std::string& path, CameraSpec* c) {
@@ -111,77 +89,57 @@ class UpwardCameraNode {
   UpwardCameraNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {}
 
-  // Throws std::invalid_argument naming the parameter and its range.
+  // Throws naming the parameter and its range.
   void init() {
-    std::string world_file;
-    if (!pnh_.getParam("world_file", world_file) || world_file.empty()) {
-      throw std::invalid_argument("~world_file is required: the lake world YAML");
-    }
+    using endurance_common::Range;
+    endurance_common::ParamReader params = endurance_common::privateParams(pnh_);
+    const std::string world_file = params.requiredText("world_file", "the lake world YAML");
     std::unique_ptr<LakeWorld> world;
     try {
       world = std::make_unique<LakeWorld>(LakeWorld::load(world_file));
     } catch (const std::exception& e) {
       throw std::invalid_argument(std::string("~world_file: ") + e.what());
     }
-    period_ = 1.0 / rangedParam(pnh_, "rate", 10.0, 0.5, 120.0, "Hz");
+    period_ = 1.0 / params.number("rate", 10.0, 0.5, 120.0, "Hz");
 
     CameraSpec cam;
-    std::string calibration;
-    pnh_.param("calibration_file", calibration, std::string());
+    const std::string calibration = params.text("calibration_file", "");
     if (!calibration.empty()) {
       loadCalibration(calibration, &cam);
     }
-    cam.width = intParam(pnh_, "width", cam.width, 16, 8192);
-    cam.height = intParam(pnh_, "height", cam.height, 16, 8192);
-    cam.fx = rangedParam(pnh_, "fx", cam.fx, 1.0, 1e5, "px");
-    cam.fy = rangedParam(pnh_, "fy", cam.fy, 1.0, 1e5, "px");
-    cam.cx = rangedParam(pnh_, "cx", cam.cx, -1e4, 1e4, "px");
-    cam.cy = rangedParam(pnh_, "cy", cam.cy, -1e4, 1e4, "px");
-    cam.exposure = rangedParam(pnh_, "exposure", cam.exposure, 1e-5, 0.5, "s");
-    cam.read_noise = rangedParam(pnh_, "read_noise", cam.read_noise, 0.0, 50.0, "grey");
-    cam.shot_noise = rangedParam(pnh_, "shot_noise", cam.shot_noise, 0.0, 10.0, "grey/grey");
+    cam.width = static_cast<int>(params.integer("width", cam.width, 16, 8192));
+    cam.height = static_cast<int>(params.integer("height", cam.height, 16, 8192));
+    cam.fx = params.number("fx", cam.fx, 1.0, 1e5, "px");
+    cam.fy = params.number("fy", cam.fy, 1.0, 1e5, "px");
+    cam.cx = params.number("cx", cam.cx, -1e4, 1e4, "px");
+    cam.cy = params.number("cy", cam.cy, -1e4, 1e4, "px");
+    cam.exposure = params.number("exposure", cam.exposure, 1e-5, 0.5, "s");
+    cam.read_noise = params.number("read_noise", cam.read_noise, 0.0, 50.0, "grey");
+    cam.shot_noise = params.number("shot_noise", cam.shot_noise, 0.0, 10.0, "grey/grey");
 
     SceneSpec scene;
     scene.hole_x = world->holeCentre().x();
     scene.hole_y = world->holeCentre().y();
     scene.hole_radius = world->holeRadius();
     scene.ice_depth = world->iceDraftAt(scene.hole_x, scene.hole_y);
-    scene.light_depth = rangedParam(pnh_, "light/depth", scene.light_depth, -10.0,
-                                    scene.ice_depth - 0.1, "m (positive down)");
-    scene.blink_hz = rangedParam(pnh_, "light/blink_hz", 1.3, 0.05, 20.0, "Hz");
-    scene.blink_phase = rangedParam(pnh_, "light/blink_phase", 0.37, 0.0, 1.0, "cycles");
-    scene.blink_duty = rangedParam(pnh_, "light/blink_duty", scene.blink_duty, 0.05, 0.95, "");
-    scene.sun_spots = intParam(pnh_, "sun_spots", scene.sun_spots, 0, 100);
-    scene.reflections = intParam(pnh_, "reflections", scene.reflections, 0, 100);
-    scene.seed = static_cast<unsigned>(intParam(pnh_, "seed", 1, 0, 1 << 30));
+    scene.light_depth = params.number("light/depth", scene.light_depth, -10.0,
+                                      scene.ice_depth - 0.1, "m (positive down)");
+    scene.blink_hz = params.number("light/blink_hz", 1.3, 0.05, 20.0, "Hz");
+    scene.blink_phase = params.number("light/blink_phase", 0.37, 0.0, 1.0, "cycles");
+    scene.blink_duty = params.number("light/blink_duty", scene.blink_duty, 0.05, 0.95);
+    scene.sun_spots = static_cast<int>(params.integer("sun_spots", scene.sun_spots, 0, 100));
+    scene.reflections = static_cast<int>(params.integer("reflections", scene.reflections, 0, 100));
+    scene.seed = static_cast<unsigned>(params.integer("seed", 1, 0, 1 << 30));
     renderer_ = std::make_unique<UpwardCameraRenderer>(cam, scene);  // validates the rest
 
-    pnh_.param("camera_frame", camera_frame_, camera_frame_);
-    pnh_.param("base_frame", base_frame_, base_frame_);
-    if (camera_frame_.empty() || base_frame_.empty()) {
-      throw std::invalid_argument("~camera_frame and ~base_frame must be frame names (non-empty)");
+    camera_frame_ = params.frame("camera_frame", camera_frame_);
+    base_frame_ = params.frame("base_frame", base_frame_);
+    if (params.has("camera_offset")) {
+      const std::vector<double> o =
+          params.numbers("camera_offset", {}, 3, Range::closed(-10.0, 10.0), "m (base_link)");
+      offset_ = Eigen::Vector3d(o[0], o[1], o[2]);
     }
-    XmlRpc::XmlRpcValue offset;
-    if (pnh_.getParam("camera_offset", offset)) {
-      if (offset.getType() != XmlRpc::XmlRpcValue::TypeArray || offset.size() != 3) {
-        throw std::invalid_argument("~camera_offset must be [x, y, z] in m (base_link)");
-      }
-      for (int i = 0; i < 3; ++i) {
-        XmlRpc::XmlRpcValue& e = offset[i];
-        if (e.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-          offset_[i] = static_cast<double>(e);
-        } else if (e.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-          offset_[i] = static_cast<int>(e);
-        } else {
-          throw std::invalid_argument("~camera_offset[" + std::to_string(i) +
-                                      "] must be a number (m)");
-        }
-      }
-      if (!offset_.allFinite()) {
-        throw std::invalid_argument("~camera_offset must be finite");
-      }
-    }
-    double tf_wait = rangedParam(pnh_, "tf_timeout", 3.0, 0.0, 60.0, "s");
+    const double tf_wait = params.number("tf_timeout", 3.0, 0.0, 60.0, "s");
     try {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(
           base_frame_, camera_frame_, ros::Time(0), ros::Duration(tf_wait));
@@ -195,8 +153,7 @@ class UpwardCameraNode {
                offset_.z());
     }
 
-    std::string labels;
-    pnh_.param("labels_file", labels, std::string());
+    const std::string labels = params.text("labels_file", "");
     if (!labels.empty()) {
       labels_ = std::fopen(labels.c_str(), "w");
       if (labels_ == nullptr) {
@@ -222,6 +179,7 @@ class UpwardCameraNode {
         "light at %.2f m blinking %.2f Hz",
         cam.width, cam.height, 1.0 / period_, scene.hole_x, scene.hole_y, scene.hole_radius,
         scene.ice_depth, scene.light_depth, scene.blink_hz);
+    endurance_common::warnUnread(params, "upward_camera");
   }
 
   ~UpwardCameraNode() {
@@ -310,9 +268,12 @@ int main(int argc, char** argv) {
   endurance_sim::UpwardCameraNode node(nh, pnh);
   try {
     node.init();
-  } catch (const std::invalid_argument& e) {
-    ROS_FATAL("upward_camera: bad parameter: %s", e.what());
-    return 1;
+  } catch (const std::exception& e) {
+    try {
+      endurance_common::failStartup(ros::this_node::getName(), "simulated upward camera", e);
+    } catch (const std::exception&) {
+      return 1;  // logged and on /diagnostics
+    }
   }
   ros::spin();
   return 0;
