@@ -10,6 +10,7 @@ endif()
 set(ROS_DEPS
   diagnostic_msgs
   diagnostic_updater
+  endurance_common
   endurance_msgs
   geometry_msgs
   nav_msgs
@@ -38,7 +39,7 @@ catkin_package(
 
 include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: no ROS header anywhere in these sources.
+# ROS-free core: no ROS header anywhere in these sources (endurance_common/params.h is ROS-free).
 add_library(${PROJECT_NAME}_core
   src/checkpoint.cpp
   src/depth_fusion.cpp

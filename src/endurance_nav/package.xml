@@ -14,6 +14,7 @@
   <depend>eigen</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
+  <depend>endurance_common</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

@@ -1,20 +1,17 @@
 #include "endurance_nav/depth_fusion.h"
 
+#include <endurance_common/params.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace endurance_nav {
-namespace {
 
-void requireRange(double value, double lo, double hi, const char* name) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("depth fusion: ") + name + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(value));
-  }
-}
+using endurance_common::checkRange;
+
+namespace {
 
 template <typename T, typename F>
 double spanOf(const std::deque<T>& window, F value) {
@@ -35,17 +32,17 @@ void DepthFusionConfig::validate() const {
       throw std::invalid_argument("depth fusion: lever_arm must be finite and within 10 m");
     }
   }
-  requireRange(sigma, 1e-5, 1.0, "sigma");
-  requireRange(min_pressure, 0.0, 1e7, "min_pressure");
-  requireRange(max_pressure, min_pressure + 1.0, 1e8, "max_pressure");
-  requireRange(max_vertical_speed, 0.01, 10.0, "max_vertical_speed");
-  requireRange(jump_threshold, 0.01, 100.0, "jump_threshold");
-  requireRange(stuck_window, 0.1, 600.0, "stuck_window");
-  requireRange(stuck_epsilon, 0.0, 1e4, "stuck_epsilon");
-  requireRange(stuck_motion, 0.01, 100.0, "stuck_motion");
-  requireRange(disagreement_bound, 0.01, 100.0, "disagreement_bound");
-  requireRange(fresh_time, 0.01, 60.0, "fresh_time");
-  requireRange(recovery_time, 0.0, 3600.0, "recovery_time");
+  checkRange("depth sigma", sigma, 1e-5, 1.0, "m");
+  checkRange("depth min_pressure", min_pressure, 0.0, 1e7, "Pa");
+  checkRange("depth max_pressure", max_pressure, min_pressure + 1.0, 1e8, "Pa");
+  checkRange("depth max_vertical_speed", max_vertical_speed, 0.01, 10.0, "m/s");
+  checkRange("depth jump_threshold", jump_threshold, 0.01, 100.0, "m");
+  checkRange("depth stuck_window", stuck_window, 0.1, 600.0, "s");
+  checkRange("depth stuck_epsilon", stuck_epsilon, 0.0, 1e4, "Pa");
+  checkRange("depth stuck_motion", stuck_motion, 0.01, 100.0, "m");
+  checkRange("depth disagreement_bound", disagreement_bound, 0.01, 100.0, "m");
+  checkRange("depth fresh_time", fresh_time, 0.01, 60.0, "s");
+  checkRange("depth recovery_time", recovery_time, 0.0, 3600.0, "s");
 }
 
 DepthFusion::DepthFusion(const DepthFusionConfig& config, const WaterColumn& column)

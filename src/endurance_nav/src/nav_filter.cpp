@@ -1,22 +1,15 @@
 #include "endurance_nav/nav_filter.h"
 
+#include <endurance_common/params.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace endurance_nav {
-namespace {
 
-void requireRange(double value, double lo, double hi, const char* name) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("nav filter: ") + name + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(value));
-  }
-}
-
-}  // namespace
+using endurance_common::checkRange;
 
 const char* depthFaultName(DepthFault fault) {
   switch (fault) {
@@ -43,11 +36,11 @@ void DvlConfig::validate() const {
   if (!mounting.coeffs().allFinite() || std::abs(mounting.norm() - 1.0) > 1e-3) {
     throw std::invalid_argument("nav filter: dvl mounting must be a unit quaternion");
   }
-  requireRange(min_beams, 3, 4, "dvl min_beams");
-  requireRange(min_altitude, 0.0, 50.0, "dvl min_altitude");
-  requireRange(max_altitude, min_altitude, 1000.0, "dvl max_altitude");
-  requireRange(max_speed, 0.1, 20.0, "dvl max_speed");
-  requireRange(three_beam_inflation, 1.0, 10.0, "dvl three_beam_inflation");
+  checkRange("dvl min_beams", min_beams, 3, 4);
+  checkRange("dvl min_altitude", min_altitude, 0.0, 50.0, "m");
+  checkRange("dvl max_altitude", max_altitude, min_altitude, 1000.0, "m");
+  checkRange("dvl max_speed", max_speed, 0.1, 20.0, "m/s");
+  checkRange("dvl three_beam_inflation", three_beam_inflation, 1.0, 10.0);
 }
 
 void NavFilterConfig::validate() const {
@@ -58,17 +51,17 @@ void NavFilterConfig::validate() const {
   if (!initial_position.allFinite()) {
     throw std::invalid_argument("nav filter: initial_position must be finite");
   }
-  requireRange(initial_horizontal_sigma, 0.0, 1e4, "initial_horizontal_sigma");
-  requireRange(max_imu_step, 1e-4, 1.0, "max_imu_step");
-  requireRange(max_imu_hold, 1e-3, 10.0, "max_imu_hold");
-  requireRange(max_imu_gap, std::max(max_imu_step, max_imu_hold), 600.0, "max_imu_gap");
-  requireRange(gap_accel_sigma, 0.0, 10.0, "gap_accel_sigma");
-  requireRange(max_measurement_lag, 0.0, 10.0, "max_measurement_lag");
-  requireRange(history_interval, 1e-3, 1.0, "history_interval");
-  requireRange(dvl_lock_timeout, 0.01, 60.0, "dvl_lock_timeout");
-  requireRange(aided_timeout, 0.1, 3600.0, "aided_timeout");
-  requireRange(restore_speed_sigma, 0.0, 10.0, "restore_speed_sigma");
-  requireRange(restore_drag_per_mass, 0.0, 100.0, "restore_drag_per_mass");
+  checkRange("initial_horizontal_sigma", initial_horizontal_sigma, 0.0, 1e4, "m");
+  checkRange("max_imu_step", max_imu_step, 1e-4, 1.0, "s");
+  checkRange("max_imu_hold", max_imu_hold, 1e-3, 10.0, "s");
+  checkRange("max_imu_gap", max_imu_gap, std::max(max_imu_step, max_imu_hold), 600.0, "s");
+  checkRange("gap_accel_sigma", gap_accel_sigma, 0.0, 10.0, "m/s^2");
+  checkRange("max_measurement_lag", max_measurement_lag, 0.0, 10.0, "s");
+  checkRange("history_interval", history_interval, 1e-3, 1.0, "s");
+  checkRange("dvl_lock_timeout", dvl_lock_timeout, 0.01, 60.0, "s");
+  checkRange("aided_timeout", aided_timeout, 0.1, 3600.0, "s");
+  checkRange("restore_speed_sigma", restore_speed_sigma, 0.0, 10.0, "m/s");
+  checkRange("restore_drag_per_mass", restore_drag_per_mass, 0.0, 100.0, "1/m");
 }
 
 NavFilter::NavFilter(const NavFilterConfig& config)

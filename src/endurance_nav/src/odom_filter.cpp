@@ -1,5 +1,7 @@
 #include "endurance_nav/odom_filter.h"
 
+#include <endurance_common/params.h>
+
 #include <Eigen/Cholesky>
 
 #include <cmath>
@@ -7,30 +9,21 @@
 #include <string>
 
 namespace endurance_nav {
-namespace {
 
-void requireRange(double value, double lo, double hi, const char* name) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("odom filter: ") + name + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(value));
-  }
-}
-
-}  // namespace
+using endurance_common::checkRange;
 
 void OdomFilterConfig::validate() const {
-  requireRange(accel_noise, 1e-6, 10.0, "accel_noise");
-  requireRange(accel_bias_walk, 0.0, 1.0, "accel_bias_walk");
-  requireRange(initial_bias_sigma, 0.0, 10.0, "initial_bias_sigma");
-  requireRange(initial_velocity_sigma, 1e-6, 10.0, "initial_velocity_sigma");
-  requireRange(dvl_sigma, 1e-6, 1.0, "dvl_sigma");
-  requireRange(dvl_sigma_scale, 0.0, 0.5, "dvl_sigma_scale");
-  requireRange(drift_fraction, 0.0, 0.5, "drift_fraction");
-  requireRange(drift_reference_distance, 1.0, 1e6, "drift_reference_distance");
-  requireRange(dvl_gate_chi2, 1.0, 1e6, "dvl_gate_chi2");
-  requireRange(dvl_max_rejects, 1.0, 1e6, "dvl_max_rejects");
-  requireRange(gravity, 9.7, 9.9, "gravity");
+  checkRange("odom accel_noise", accel_noise, 1e-6, 10.0, "m/s^2/sqrt(Hz)");
+  checkRange("odom accel_bias_walk", accel_bias_walk, 0.0, 1.0, "m/s^2/sqrt(s)");
+  checkRange("odom initial_bias_sigma", initial_bias_sigma, 0.0, 10.0, "m/s^2");
+  checkRange("odom initial_velocity_sigma", initial_velocity_sigma, 1e-6, 10.0, "m/s");
+  checkRange("odom dvl_sigma", dvl_sigma, 1e-6, 1.0, "m/s");
+  checkRange("odom dvl_sigma_scale", dvl_sigma_scale, 0.0, 0.5);
+  checkRange("odom drift_fraction", drift_fraction, 0.0, 0.5);
+  checkRange("odom drift_reference_distance", drift_reference_distance, 1.0, 1e6, "m");
+  checkRange("odom dvl_gate_chi2", dvl_gate_chi2, 1.0, 1e6);
+  checkRange("odom dvl_max_rejects", dvl_max_rejects, 1.0, 1e6);
+  checkRange("odom gravity", gravity, 9.7, 9.9, "m/s^2");
 }
 
 OdomFilter::OdomFilter(const OdomFilterConfig& config) : config_(config) {

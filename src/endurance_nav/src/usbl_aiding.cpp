@@ -1,5 +1,7 @@
 #include "endurance_nav/usbl_aiding.h"
 
+#include <endurance_common/params.h>
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -8,17 +10,12 @@
 #include <string>
 
 namespace endurance_nav {
+
+using endurance_common::checkRange;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-void requireRange(double value, double lo, double hi, const char* name) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("usbl aiding: ") + name + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(value));
-  }
-}
 
 /// chi-square quantile at 99.9 % (Wilson-Hilferty), good to a few percent for dof >= 2.
 double chi2Quantile999(int dof) {
@@ -131,26 +128,26 @@ void UsblConfig::validate() const {
   if (!mounting.coeffs().allFinite() || std::abs(mounting.norm() - 1.0) > 1e-3) {
     throw std::invalid_argument("usbl aiding: mounting must be a unit quaternion");
   }
-  requireRange(sigma_constant, 0.01, 100.0, "sigma_constant");
-  requireRange(sigma_per_range, 0.0, 1.0, "sigma_per_range");
-  requireRange(min_range, 0.0, 100.0, "min_range");
-  requireRange(max_range, min_range + 1.0, 20000.0, "max_range");
-  requireRange(heading_error_sigma, 0.0, 0.5, "heading_error_sigma");
-  requireRange(heading_error_walk, 0.0, 0.01, "heading_error_walk");
-  requireRange(scale_error_sigma, 0.0, 0.1, "scale_error_sigma");
-  requireRange(scale_error_walk, 0.0, 0.001, "scale_error_walk");
-  requireRange(gate_chi2, 1.0, 1000.0, "gate_chi2");
-  requireRange(gate_cap_sigma, 0.1, 1000.0, "gate_cap_sigma");
-  requireRange(bias_chi2, 1.0, 1000.0, "bias_chi2");
-  requireRange(window_size, 1, 100, "window_size");
-  requireRange(window_time, 1.0, 3600.0, "window_time");
-  requireRange(confirm_count, 0, 50, "confirm_count");
-  requireRange(hold_timeout, 0.0, 600.0, "hold_timeout");
-  requireRange(max_fix_age, 0.1, 3600.0, "max_fix_age");
-  requireRange(sector_count, 1, 360, "sector_count");
-  requireRange(sector_distrust_count, 1, 1000, "sector_distrust_count");
-  requireRange(sector_memory, 0.0, 36000.0, "sector_memory");
-  requireRange(reacquire_count, 2, 1000, "reacquire_count");
+  checkRange("usbl sigma_constant", sigma_constant, 0.01, 100.0, "m");
+  checkRange("usbl sigma_per_range", sigma_per_range, 0.0, 1.0);
+  checkRange("usbl min_range", min_range, 0.0, 100.0, "m");
+  checkRange("usbl max_range", max_range, min_range + 1.0, 20000.0, "m");
+  checkRange("usbl heading_error_sigma", heading_error_sigma, 0.0, 0.5, "rad");
+  checkRange("usbl heading_error_walk", heading_error_walk, 0.0, 0.01, "rad/sqrt(s)");
+  checkRange("usbl scale_error_sigma", scale_error_sigma, 0.0, 0.1);
+  checkRange("usbl scale_error_walk", scale_error_walk, 0.0, 0.001, "1/sqrt(s)");
+  checkRange("usbl gate_chi2", gate_chi2, 1.0, 1000.0);
+  checkRange("usbl gate_cap_sigma", gate_cap_sigma, 0.1, 1000.0, "m");
+  checkRange("usbl bias_chi2", bias_chi2, 1.0, 1000.0);
+  checkRange("usbl window_size", window_size, 1, 100);
+  checkRange("usbl window_time", window_time, 1.0, 3600.0, "s");
+  checkRange("usbl confirm_count", confirm_count, 0, 50);
+  checkRange("usbl hold_timeout", hold_timeout, 0.0, 600.0, "s");
+  checkRange("usbl max_fix_age", max_fix_age, 0.1, 3600.0, "s");
+  checkRange("usbl sector_count", sector_count, 1, 360);
+  checkRange("usbl sector_distrust_count", sector_distrust_count, 1, 1000);
+  checkRange("usbl sector_memory", sector_memory, 0.0, 36000.0, "s");
+  checkRange("usbl reacquire_count", reacquire_count, 2, 1000);
   for (std::size_t i = 0; i < no_trust_zones.size(); ++i) {
     if (no_trust_zones[i].vertices.size() < 3) {
       throw std::invalid_argument("usbl aiding: no_trust_zones[" + std::to_string(i) +
