@@ -1,5 +1,6 @@
 // Parameter trees from YAML (params.h) and the filter's configuration read from them: the files
-// the launch files load give the configuration the nodelet gets from the parameter server.
+// the launch files load give the configuration the nodelet gets from the parameter server; keys
+// nobody reads are reported, and range errors name the field.
 #include "endurance_nav/params.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "endurance_nav/ros_interface.h"
 
@@ -28,26 +30,27 @@ TEST(Params, YamlFilesMergeLikeRosparamLoad) {
   const std::string b = writeTemp("b.yaml",
                                   "odom: {drift_fraction: 0.0005}\n"
                                   "usbl: {window_size: 6}\nname: 'second'\n");
-  const XmlRpc::XmlRpcValue tree = paramsFromYamlFiles({a, b});
-  const XmlRpc::XmlRpcValue* drift = findParam(tree, "odom/drift_fraction");
+  using endurance_common::ParamValue;
+  const ParamValue tree = paramsFromYamlFiles({a, b});
+  const ParamValue* drift = tree.find("odom/drift_fraction");
   ASSERT_NE(drift, nullptr);
-  EXPECT_EQ(drift->getType(), XmlRpc::XmlRpcValue::TypeDouble);
-  EXPECT_DOUBLE_EQ(static_cast<double>(XmlRpc::XmlRpcValue(*drift)), 0.0005);  // overridden
-  EXPECT_NE(findParam(tree, "odom/dvl_sigma"), nullptr);                       // kept
-  const XmlRpc::XmlRpcValue* window = findParam(tree, "usbl/window_size");
+  EXPECT_EQ(drift->type(), ParamValue::Type::kDouble);
+  EXPECT_DOUBLE_EQ(drift->asDouble(), 0.0005);      // overridden
+  EXPECT_NE(tree.find("odom/dvl_sigma"), nullptr);  // kept
+  const ParamValue* window = tree.find("usbl/window_size");
   ASSERT_NE(window, nullptr);
-  EXPECT_EQ(window->getType(), XmlRpc::XmlRpcValue::TypeInt);
-  EXPECT_EQ(findParam(tree, "usbl/reflectors")->getType(), XmlRpc::XmlRpcValue::TypeArray);
-  EXPECT_EQ(findParam(tree, "flag")->getType(), XmlRpc::XmlRpcValue::TypeBoolean);
-  EXPECT_EQ(static_cast<std::string>(XmlRpc::XmlRpcValue(*findParam(tree, "name"))), "second");
-  EXPECT_EQ(findParam(tree, "odom/missing"), nullptr);
-  EXPECT_EQ(findParam(tree, "name/below_a_scalar"), nullptr);
+  EXPECT_EQ(window->type(), ParamValue::Type::kInt);
+  EXPECT_EQ(tree.find("usbl/reflectors")->type(), ParamValue::Type::kList);
+  EXPECT_EQ(tree.find("flag")->type(), ParamValue::Type::kBool);
+  EXPECT_EQ(tree.find("name")->asString(), "second");
+  EXPECT_EQ(tree.find("odom/missing"), nullptr);
+  EXPECT_EQ(tree.find("name/below_a_scalar"), nullptr);
 
-  XmlRpc::XmlRpcValue t = tree;
-  setParam(&t, "water/ts_csv", XmlRpc::XmlRpcValue(std::string("/x.csv")));
-  setParam(&t, "odom/dvl_sigma", XmlRpc::XmlRpcValue(0.01));
-  ASSERT_NE(findParam(t, "water/ts_csv"), nullptr);
-  EXPECT_DOUBLE_EQ(static_cast<double>(XmlRpc::XmlRpcValue(*findParam(t, "odom/dvl_sigma"))), 0.01);
+  ParamValue t = tree;
+  setParam(&t, "water/ts_csv", ParamValue::text("/x.csv"));
+  setParam(&t, "odom/dvl_sigma", ParamValue::real(0.01));
+  ASSERT_NE(t.find("water/ts_csv"), nullptr);
+  EXPECT_DOUBLE_EQ(t.find("odom/dvl_sigma")->asDouble(), 0.01);
   std::remove(a.c_str());
   std::remove(b.c_str());
 }
@@ -94,7 +97,7 @@ TEST(Params, LoadConfigFromYamlNamesTheBadParameter) {
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("~usbl/heading_error_sigma"), std::string::npos) << m;
-    EXPECT_NE(m.find("[0.000000, 0.500000]"), std::string::npos) << m;
+    EXPECT_NE(m.find("[0, 0.5] rad"), std::string::npos) << m;
   }
   const std::string type = writeTemp("type.yaml", "usbl: {window_size: 6.5}\n");
   try {
@@ -105,6 +108,52 @@ TEST(Params, LoadConfigFromYamlNamesTheBadParameter) {
         << e.what();
   }
   for (const auto& f : {ok, bad, type}) std::remove(f.c_str());
+}
+
+TEST(Params, UnknownKeysAreReportedAndRangeErrorsNameTheField) {
+  // A typo in a YAML file must not silently become the default: the loader marks what it reads,
+  // the rest is reported (the nodelet warns with endurance_common::warnUnread).
+  const std::string typo = writeTemp("typo.yaml",
+                                     "usbl: {gate_chi2: 12.0, gate_chii2: 20.0}\n"
+                                     "odom: {drift_fraction: 0.001}\n"
+                                     "initial_positon: [1.0, 2.0, -3.0]\n");
+  endurance_common::ParamReader params(paramsFromYamlFiles({typo}));
+  Mounting mounting = defaultMounting();
+  RosFrames frames;
+  const NavFilterConfig c = loadConfig(params, &mounting, &frames);
+  EXPECT_DOUBLE_EQ(c.usbl.gate_chi2, 12.0);
+  EXPECT_EQ(params.unread(), (std::vector<std::string>{"initial_positon", "usbl/gate_chii2"}));
+  EXPECT_NE(params.unreadMessage().find("~usbl/gate_chii2"), std::string::npos)
+      << params.unreadMessage();
+
+  const std::string range = writeTemp("out_of_range.yaml", "odom: {drift_fraction: 0.9}\n");
+  try {
+    endurance_common::ParamReader bad(paramsFromYamlFiles({range}));
+    loadConfig(bad, &mounting, &frames);
+    FAIL() << "no exception";
+  } catch (const endurance_common::ParamError& e) {
+    EXPECT_EQ(e.field(), "~odom/drift_fraction");
+    EXPECT_NE(std::string(e.what()).find("~odom/drift_fraction = 0.9 outside [0, 0.5]"),
+              std::string::npos)
+        << e.what();
+  }
+  for (const auto& f : {typo, range}) std::remove(f.c_str());
+}
+
+TEST(Params, EveryKeyOfTheShippedFilesIsRead) {
+  // The package's documented defaults and the lake's settings, as launch/navigation.launch loads
+  // them, leave nothing unread once the filter and the nodelet have read their parameters
+  // (diagnostic_period, read by diagnostic_updater, is not in them).
+  endurance_common::ParamReader params(
+      paramsFromYamlFiles({std::string(NAV_CONFIG_DIR) + "/nav_filter.yaml",
+                           std::string(NAV_CONFIG_DIR) + "/../../../config/navigation.yaml"}));
+  Mounting mounting = defaultMounting();
+  RosFrames frames;
+  loadConfig(params, &mounting, &frames);
+  const NodeletParams p = loadNodeletParams(params);
+  EXPECT_TRUE(p.publish_tf);
+  EXPECT_DOUBLE_EQ(p.checkpoint_period, 1.0);
+  EXPECT_TRUE(params.unread().empty()) << params.unreadMessage();
 }
 
 }  // namespace

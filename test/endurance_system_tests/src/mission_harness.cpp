@@ -62,17 +62,15 @@ MissionHarness::MissionHarness(const std::string& config_dir, const std::string&
   // The filter as launch/navigation.launch loads it: the package defaults, the lake's settings,
   // the lake's T/S profile and the deployment point (here the simulator's initial pose).
   try {
-    XmlRpc::XmlRpcValue params =
+    using endurance_common::ParamValue;
+    ParamValue params =
         endurance_nav::paramsFromYamlFiles({nav_filter_yaml, config_dir + "/navigation.yaml"});
     endurance_nav::setParam(&params, "water/ts_csv",
-                            XmlRpc::XmlRpcValue(config_dir + "/lake/west_lake_bonney_water.csv"));
+                            ParamValue::text(config_dir + "/lake/west_lake_bonney_water.csv"));
     const auto& pose = sim_config_.initial_pose;
-    XmlRpc::XmlRpcValue initial;
-    initial.setSize(3);
-    initial[0] = pose.x;
-    initial[1] = pose.y;
-    initial[2] = pose.z;
-    endurance_nav::setParam(&params, "initial_position", initial);
+    endurance_nav::setParam(&params, "initial_position",
+                            ParamValue::list({ParamValue::real(pose.x), ParamValue::real(pose.y),
+                                              ParamValue::real(pose.z)}));
     mounting_ = endurance_nav::defaultMounting();
     nav_config_ = endurance_nav::loadConfig(params, &mounting_, &nav_frames_);
   } catch (const std::exception& e) {

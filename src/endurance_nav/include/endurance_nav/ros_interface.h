@@ -4,17 +4,17 @@
 
 #include "endurance_nav/nav_filter.h"
 
+#include <endurance_common/params.h>
+
 #include <endurance_msgs/Dvl.h>
 #include <endurance_msgs/NavStatus.h>
 #include <endurance_msgs/UsblFix.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
-#include <ros/node_handle.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <tf2/buffer_core.h>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <Eigen/Geometry>
 
@@ -60,13 +60,30 @@ std::string lookupMounting(const tf2::BufferCore& buffer, const RosFrames& frame
 
 void applyMounting(const Mounting& mounting, NavFilterConfig* config);
 
-/// Reads the filter's private parameters (defaults in code); throws std::invalid_argument naming
-/// the parameter and its allowed range.
-NavFilterConfig loadConfig(const ros::NodeHandle& pnh, Mounting* mounting, RosFrames* frames);
-/// The same from a parameter tree (params.h): the YAML files the launch files load, without a
-/// parameter server.
-NavFilterConfig loadConfig(const XmlRpc::XmlRpcValue& params, Mounting* mounting,
+/// Reads the filter's parameters (defaults in code) from a node's private namespace
+/// (endurance_common::privateParams) or from the YAML files the launch files load (params.h);
+/// throws endurance_common::ParamError naming the parameter and its allowed range. The keys it
+/// reads are marked in `params`, so the caller can warn about the others.
+NavFilterConfig loadConfig(endurance_common::ParamReader& params, Mounting* mounting,
                            RosFrames* frames);
+/// The same from a parameter tree, for callers that do not report unread keys.
+NavFilterConfig loadConfig(const endurance_common::ParamValue& params, Mounting* mounting,
+                           RosFrames* frames);
+
+/// The nodelet's own parameters (config/nav_filter.yaml), beside the filter's.
+struct NodeletParams {
+  bool publish_tf = true;
+  bool use_tf_mounting = true;
+  double tf_wait = 5.0;  // [s] wall time
+  std::string checkpoint_file;
+  double checkpoint_period = 1.0;   // [s]
+  double resume_max_age = 600.0;    // [s]
+  double orientation_sigma = 0.01;  // [rad]
+  double rate_sigma = 0.005;        // [rad/s]
+  double status_rate = 1.0;         // [Hz]
+  int odom_decimation = 1;
+};
+NodeletParams loadNodeletParams(endurance_common::ParamReader& params);
 
 ImuSample toCore(const sensor_msgs::Imu& msg, const Eigen::Isometry3d& imu_in_base);
 DvlSample toCore(const endurance_msgs::Dvl& msg);

@@ -18,6 +18,7 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/update_functions.h>
+#include <endurance_common/ros_params.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
@@ -36,31 +37,23 @@ namespace endurance_nav {
 
 class NavFilterRos {
  public:
-  NavFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+  /// Reads its parameters from `params` (throws endurance_common::ParamError on a bad one).
+  NavFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name,
+               endurance_common::ParamReader* params)
       : nh_(nh), pnh_(pnh), name_(name), mounting_(defaultMounting()), updater_(nh, pnh) {
-    config_ = loadConfig(pnh_, &mounting_, &frames_);  // throws on a bad parameter
-    pnh_.param("publish_tf", publish_tf_, true);
-    pnh_.param("use_tf_mounting", use_tf_mounting_, true);
-    pnh_.param("tf_wait", tf_wait_, 5.0);
-    pnh_.param<std::string>("checkpoint_file", checkpoint_file_, std::string());
-    pnh_.param("checkpoint_period", checkpoint_period_, 1.0);
-    pnh_.param("resume_max_age", resume_max_age_, 600.0);
-    pnh_.param("orientation_sigma", orientation_sigma_, 0.01);
-    pnh_.param("rate_sigma", rate_sigma_, 0.005);
-    pnh_.param("status_rate", status_rate_, 1.0);
-    pnh_.param("odom_decimation", odom_decimation_, 1);
-    if (!(tf_wait_ >= 0.0 && tf_wait_ <= 120.0)) {
-      throw std::invalid_argument("parameter ~tf_wait must be in [0, 120] s");
-    }
-    if (!(checkpoint_period_ >= 0.05 && checkpoint_period_ <= 3600.0)) {
-      throw std::invalid_argument("parameter ~checkpoint_period must be in [0.05, 3600] s");
-    }
-    if (!(status_rate_ >= 0.1 && status_rate_ <= 100.0)) {
-      throw std::invalid_argument("parameter ~status_rate must be in [0.1, 100] Hz");
-    }
-    if (odom_decimation_ < 1 || odom_decimation_ > 1000) {
-      throw std::invalid_argument("parameter ~odom_decimation must be in [1, 1000]");
-    }
+    config_ = loadConfig(*params, &mounting_, &frames_);
+    const NodeletParams p = loadNodeletParams(*params);
+    publish_tf_ = p.publish_tf;
+    use_tf_mounting_ = p.use_tf_mounting;
+    tf_wait_ = p.tf_wait;
+    checkpoint_file_ = p.checkpoint_file;
+    checkpoint_period_ = p.checkpoint_period;
+    resume_max_age_ = p.resume_max_age;
+    orientation_sigma_ = p.orientation_sigma;
+    rate_sigma_ = p.rate_sigma;
+    status_rate_ = p.status_rate;
+    odom_decimation_ = p.odom_decimation;
+    params->markRead("diagnostic_period");  // read by diagnostic_updater::Updater
 
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("nav/odom", 50);
     status_pub_ = nh_.advertise<endurance_msgs::NavStatus>("nav/status", 5, true);
@@ -333,11 +326,18 @@ class NavFilterRos {
 
 class NavFilterNodelet : public nodelet::Nodelet {
  private:
+  // Invalid parameters stop the start visibly: an ERROR diagnostic, a FATAL log and the exception
+  // thrown on, so the manager reports the load as failed and the loader process exits non-zero
+  // (roslaunch's respawn / required act) instead of a loaded nodelet that does nothing.
   void onInit() override {
     try {
-      wrapper_ = std::make_unique<NavFilterRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+      endurance_common::ParamReader params =
+          endurance_common::privateParams(getPrivateNodeHandle());
+      wrapper_ = std::make_unique<NavFilterRos>(getNodeHandle(), getPrivateNodeHandle(), getName(),
+                                                &params);
+      endurance_common::warnUnread(params, getName());
     } catch (const std::exception& e) {
-      NODELET_FATAL("%s: not started: %s", getName().c_str(), e.what());
+      endurance_common::failStartup(getName(), "endurance_nav", e);
     }
   }
   std::unique_ptr<NavFilterRos> wrapper_;

@@ -1,13 +1,16 @@
 #include "endurance_nav/params.h"
 
-#include <ros/param.h>
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace endurance_nav {
 namespace {
+
+using endurance_common::ParamValue;
 
 std::vector<std::string> splitPath(const std::string& path) {
   std::vector<std::string> parts;
@@ -19,70 +22,52 @@ std::vector<std::string> splitPath(const std::string& path) {
   return parts;
 }
 
-XmlRpc::XmlRpcValue emptyStruct() {
-  XmlRpc::XmlRpcValue v;
-  v.begin();  // makes it a struct (assertStruct converts an invalid value)
-  return v;
-}
-
-XmlRpc::XmlRpcValue fromYaml(const YAML::Node& node, const std::string& where) {
+ParamValue fromYaml(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Map: {
-      XmlRpc::XmlRpcValue v = emptyStruct();
-      for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
-        v[key] = fromYaml(kv.second, where + "/" + key);
-      }
-      return v;
+      std::map<std::string, ParamValue> members;
+      for (const auto& kv : node) members[kv.first.as<std::string>()] = fromYaml(kv.second);
+      return ParamValue::map(std::move(members));
     }
     case YAML::NodeType::Sequence: {
-      XmlRpc::XmlRpcValue v;
-      v.setSize(static_cast<int>(node.size()));
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        v[static_cast<int>(i)] = fromYaml(node[i], where + "[" + std::to_string(i) + "]");
-      }
-      return v;
+      std::vector<ParamValue> items;
+      for (std::size_t i = 0; i < node.size(); ++i) items.push_back(fromYaml(node[i]));
+      return ParamValue::list(std::move(items));
     }
     case YAML::NodeType::Scalar: {
-      if (node.Tag() == "!") return XmlRpc::XmlRpcValue(node.Scalar());  // quoted: a string
+      if (node.Tag() == "!") return ParamValue::text(node.Scalar());  // quoted: a string
       int i = 0;
       double d = 0.0;
       bool b = false;
-      if (YAML::convert<int>::decode(node, i)) return XmlRpc::XmlRpcValue(i);
-      if (YAML::convert<double>::decode(node, d)) return XmlRpc::XmlRpcValue(d);
-      if (YAML::convert<bool>::decode(node, b)) return XmlRpc::XmlRpcValue(b);
-      return XmlRpc::XmlRpcValue(node.Scalar());
+      if (YAML::convert<int>::decode(node, i)) return ParamValue::integer(i);
+      if (YAML::convert<double>::decode(node, d)) return ParamValue::real(d);
+      if (YAML::convert<bool>::decode(node, b)) return ParamValue::boolean(b);
+      return ParamValue::text(node.Scalar());
     }
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       break;
   }
-  return XmlRpc::XmlRpcValue(std::string());
+  return ParamValue::text(std::string());
 }
 
-void merge(XmlRpc::XmlRpcValue* into, XmlRpc::XmlRpcValue& from) {
-  for (auto it = from.begin(); it != from.end(); ++it) {
-    if (it->second.getType() == XmlRpc::XmlRpcValue::TypeStruct && into->hasMember(it->first) &&
-        (*into)[it->first].getType() == XmlRpc::XmlRpcValue::TypeStruct) {
-      merge(&(*into)[it->first], it->second);
+void merge(ParamValue* into, const ParamValue& from) {
+  for (const auto& [key, value] : from.members()) {
+    auto& members = into->members();
+    const auto it = members.find(key);
+    if (value.type() == ParamValue::Type::kMap && it != members.end() &&
+        it->second.type() == ParamValue::Type::kMap) {
+      merge(&it->second, value);
     } else {
-      (*into)[it->first] = it->second;
+      members[key] = value;
     }
   }
 }
 
 }  // namespace
 
-XmlRpc::XmlRpcValue paramsFromNodeHandle(const ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue v;
-  if (!ros::param::get(pnh.getNamespace(), v) || v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    return emptyStruct();
-  }
-  return v;
-}
-
-XmlRpc::XmlRpcValue paramsFromYamlFiles(const std::vector<std::string>& files) {
-  XmlRpc::XmlRpcValue tree = emptyStruct();
+ParamValue paramsFromYamlFiles(const std::vector<std::string>& files) {
+  ParamValue tree = ParamValue::map({});
   for (const std::string& file : files) {
     YAML::Node root;
     try {
@@ -92,35 +77,23 @@ XmlRpc::XmlRpcValue paramsFromYamlFiles(const std::vector<std::string>& files) {
     }
     if (root.IsNull()) continue;
     if (!root.IsMap()) throw std::runtime_error(file + ": expected a mapping of parameters");
-    XmlRpc::XmlRpcValue v = fromYaml(root, "");
-    merge(&tree, v);
+    merge(&tree, fromYaml(root));
   }
   return tree;
 }
 
-const XmlRpc::XmlRpcValue* findParam(const XmlRpc::XmlRpcValue& tree, const std::string& path) {
-  const XmlRpc::XmlRpcValue* v = &tree;
-  for (const std::string& part : splitPath(path)) {
-    if (v->getType() != XmlRpc::XmlRpcValue::TypeStruct || !v->hasMember(part)) return nullptr;
-    v = &(*v)[part];
-  }
-  return v;
-}
-
-void setParam(XmlRpc::XmlRpcValue* tree, const std::string& path,
-              const XmlRpc::XmlRpcValue& value) {
+void setParam(ParamValue* tree, const std::string& path, ParamValue value) {
   const std::vector<std::string> parts = splitPath(path);
   if (parts.empty()) throw std::invalid_argument("setParam: empty path");
-  XmlRpc::XmlRpcValue* v = tree;
+  ParamValue* v = tree;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (v->getType() != XmlRpc::XmlRpcValue::TypeStruct) *v = emptyStruct();
-    if (!v->hasMember(parts[i]) || (*v)[parts[i]].getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-      (*v)[parts[i]] = emptyStruct();
-    }
-    v = &(*v)[parts[i]];
+    if (v->type() != ParamValue::Type::kMap) *v = ParamValue::map({});
+    ParamValue& next = v->members()[parts[i]];
+    if (next.type() != ParamValue::Type::kMap) next = ParamValue::map({});
+    v = &next;
   }
-  if (v->getType() != XmlRpc::XmlRpcValue::TypeStruct) *v = emptyStruct();
-  (*v)[parts.back()] = value;
+  if (v->type() != ParamValue::Type::kMap) *v = ParamValue::map({});
+  v->members()[parts.back()] = std::move(value);
 }
 
 }  // namespace endurance_nav

@@ -3,7 +3,6 @@
 #include "endurance_nav/params.h"
 
 #include <tf2_eigen/tf2_eigen.h>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <cmath>
 #include <limits>
@@ -12,6 +11,12 @@
 #include <vector>
 
 namespace endurance_nav {
+
+using endurance_common::ParamError;
+using endurance_common::ParamReader;
+using endurance_common::ParamValue;
+using endurance_common::Range;
+
 namespace {
 
 Eigen::Isometry3d pose(double x, double y, double z, double roll, double pitch, double yaw) {
@@ -24,86 +29,42 @@ Eigen::Isometry3d pose(double x, double y, double z, double roll, double pitch, 
   return t;
 }
 
-double toDouble(const XmlRpc::XmlRpcValue& v, const std::string& name) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
-  throw std::invalid_argument("parameter ~" + name + " must be a number");
+/// An [x, y] point of a polygon or polyline at `field`.
+Eigen::Vector2d point2(const ParamValue& v, const std::string& field) {
+  if (v.type() != ParamValue::Type::kList || v.items().size() != 2 || !v.items()[0].isNumber() ||
+      !v.items()[1].isNumber()) {
+    throw ParamError(field, field + " must be an [x, y] pair of numbers");
+  }
+  return Eigen::Vector2d(v.items()[0].asDouble(), v.items()[1].asDouble());
 }
 
-double param(const XmlRpc::XmlRpcValue& tree, const std::string& name, double fallback, double lo,
-             double hi) {
-  const XmlRpc::XmlRpcValue* p = findParam(tree, name);
-  const double v = p != nullptr ? toDouble(*p, name) : fallback;
-  if (!(v >= lo && v <= hi)) {
-    throw std::invalid_argument("parameter ~" + name + " must be in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "], got " + std::to_string(v));
+/// The points of `polyline` (a list of at least `min_points` [x, y] pairs) at `field`.
+std::vector<Eigen::Vector2d> points2(const ParamValue& polyline, const std::string& field,
+                                     std::size_t min_points) {
+  if (polyline.type() != ParamValue::Type::kList || polyline.items().size() < min_points) {
+    throw ParamError(
+        field, field + " must list at least " + std::to_string(min_points) + " [x, y] points");
   }
-  return v;
-}
-
-int intParam(const XmlRpc::XmlRpcValue& tree, const std::string& name, int fallback, int lo,
-             int hi) {
-  const XmlRpc::XmlRpcValue* p = findParam(tree, name);
-  if (p != nullptr && p->getType() != XmlRpc::XmlRpcValue::TypeInt) {
-    throw std::invalid_argument("parameter ~" + name + " must be an integer");
-  }
-  const int v = p != nullptr ? static_cast<int>(*p) : fallback;
-  if (v < lo || v > hi) {
-    throw std::invalid_argument("parameter ~" + name + " must be in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "], got " + std::to_string(v));
-  }
-  return v;
-}
-
-bool boolParam(const XmlRpc::XmlRpcValue& tree, const std::string& name, bool fallback) {
-  const XmlRpc::XmlRpcValue* p = findParam(tree, name);
-  if (p == nullptr) return fallback;
-  if (p->getType() != XmlRpc::XmlRpcValue::TypeBoolean) {
-    throw std::invalid_argument("parameter ~" + name + " must be true or false");
-  }
-  return static_cast<bool>(*p);
-}
-
-std::string stringParam(const XmlRpc::XmlRpcValue& tree, const std::string& name,
-                        const std::string& fallback) {
-  const XmlRpc::XmlRpcValue* p = findParam(tree, name);
-  if (p == nullptr) return fallback;
-  if (p->getType() != XmlRpc::XmlRpcValue::TypeString) {
-    throw std::invalid_argument("parameter ~" + name + " must be a string");
-  }
-  return static_cast<std::string>(*p);
-}
-
-std::vector<double> numberList(const XmlRpc::XmlRpcValue& tree, const std::string& name,
-                               const std::vector<double>& fallback, std::size_t size) {
-  const XmlRpc::XmlRpcValue* p = findParam(tree, name);
-  if (p == nullptr) return fallback;
-  const XmlRpc::XmlRpcValue& v = *p;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray ||
-      (size > 0 && static_cast<std::size_t>(v.size()) != size)) {
-    throw std::invalid_argument("parameter ~" + name + " must be a list of " +
-                                (size > 0 ? std::to_string(size) + " " : std::string()) +
-                                "numbers");
-  }
-  std::vector<double> out;
-  for (int i = 0; i < v.size(); ++i) out.push_back(toDouble(v[i], name));
+  std::vector<Eigen::Vector2d> out;
+  for (const ParamValue& p : polyline.items()) out.push_back(point2(p, field));
   return out;
 }
 
-Eigen::Vector2d point2(const XmlRpc::XmlRpcValue& v, const std::string& name) {
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 2) {
-    throw std::invalid_argument("parameter ~" + name + " must be an [x, y] pair");
-  }
-  return Eigen::Vector2d(toDouble(v[0], name), toDouble(v[1], name));
-}
-
-Eigen::Isometry3d mountParam(const XmlRpc::XmlRpcValue& pnh, const std::string& name,
+Eigen::Isometry3d mountParam(ParamReader& params, const std::string& name,
                              const Eigen::Isometry3d& fallback) {
   const Eigen::Vector3d t0 = fallback.translation();
   const Eigen::Vector3d rpy0 = fallback.rotation().eulerAngles(2, 1, 0);
-  const auto xyz = numberList(pnh, name + "/xyz", {t0.x(), t0.y(), t0.z()}, 3);
-  const auto rpy = numberList(pnh, name + "/rpy", {rpy0(2), rpy0(1), rpy0(0)}, 3);
+  const auto xyz = params.numbers(name + "/xyz", {t0.x(), t0.y(), t0.z()}, 3, Range::any(), "m");
+  const auto rpy =
+      params.numbers(name + "/rpy", {rpy0(2), rpy0(1), rpy0(0)}, 3, Range::any(), "rad");
   return pose(xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
+}
+
+Eigen::Vector3d pointParam(ParamReader& params, const std::string& name,
+                           const Eigen::Vector3d& fallback) {
+  const auto v =
+      params.numbers(name, {fallback.x(), fallback.y(), fallback.z()}, 3, Range::any(), "m");
+  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 }  // namespace
@@ -160,75 +121,61 @@ void applyMounting(const Mounting& m, NavFilterConfig* c) {
   c->usbl.require_transponder_id = m.transponder_ids;
 }
 
-NavFilterConfig loadConfig(const ros::NodeHandle& pnh, Mounting* mounting, RosFrames* frames) {
-  return loadConfig(paramsFromNodeHandle(pnh), mounting, frames);
+NavFilterConfig loadConfig(const ParamValue& tree, Mounting* mounting, RosFrames* frames) {
+  ParamReader params(tree);
+  return loadConfig(params, mounting, frames);
 }
 
-NavFilterConfig loadConfig(const XmlRpc::XmlRpcValue& pnh, Mounting* mounting, RosFrames* frames) {
-  frames->map = stringParam(pnh, "map_frame", frames->map);
-  frames->odom = stringParam(pnh, "odom_frame", frames->odom);
-  frames->base = stringParam(pnh, "base_frame", frames->base);
-  frames->imu = stringParam(pnh, "imu_frame", frames->imu);
-  frames->dvl = stringParam(pnh, "dvl_frame", frames->dvl);
-  frames->usbl = stringParam(pnh, "usbl_frame", frames->usbl);
-  frames->depth_fwd = stringParam(pnh, "depth_fwd_frame", frames->depth_fwd);
-  frames->depth_aft = stringParam(pnh, "depth_aft_frame", frames->depth_aft);
-  frames->transponder = stringParam(pnh, "transponder_frame", frames->transponder);
-  if (const XmlRpc::XmlRpcValue* found = findParam(pnh, "transponders")) {
-    const XmlRpc::XmlRpcValue& transponders = *found;
-    if (transponders.getType() != XmlRpc::XmlRpcValue::TypeStruct || transponders.size() == 0) {
-      throw std::invalid_argument(
-          "parameter ~transponders must map each transponder id to its tf frame, e.g. "
-          "{B01: usbl_transponder}");
+NavFilterConfig loadConfig(ParamReader& params, Mounting* mounting, RosFrames* frames) {
+  frames->map = params.frame("map_frame", frames->map);
+  frames->odom = params.frame("odom_frame", frames->odom);
+  frames->base = params.frame("base_frame", frames->base);
+  frames->imu = params.frame("imu_frame", frames->imu);
+  frames->dvl = params.frame("dvl_frame", frames->dvl);
+  frames->usbl = params.frame("usbl_frame", frames->usbl);
+  frames->depth_fwd = params.frame("depth_fwd_frame", frames->depth_fwd);
+  frames->depth_aft = params.frame("depth_aft_frame", frames->depth_aft);
+  frames->transponder = params.frame("transponder_frame", frames->transponder);
+  if (const ParamValue* transponders = params.raw("transponders")) {
+    const std::string field = params.field("transponders");
+    if (transponders->type() != ParamValue::Type::kMap || transponders->members().empty()) {
+      throw ParamError(field, field +
+                                  " must map each transponder id to its tf frame, e.g. "
+                                  "{B01: usbl_transponder}");
     }
     frames->transponders.clear();
-    for (auto it = transponders.begin(); it != transponders.end(); ++it) {
-      if (it->second.getType() != XmlRpc::XmlRpcValue::TypeString ||
-          static_cast<std::string>(it->second).empty()) {
-        throw std::invalid_argument("parameter ~transponders/" + it->first +
-                                    " must be a tf frame name");
-      }
-      frames->transponders.emplace_back(it->first, static_cast<std::string>(it->second));
-    }
-  }
-  for (const std::string* f : {&frames->map, &frames->odom, &frames->base}) {
-    if (f->empty() || f->front() == '/') {
-      throw std::invalid_argument("frame parameters must be non-empty and without a leading '/'");
+    for (const auto& [id, frame] : transponders->members()) {
+      frames->transponders.emplace_back(id, params.frame("transponders/" + id, ""));
     }
   }
 
   // Mounting: parameters (URDF defaults) now; tf overrides them at start when available.
-  mounting->imu = mountParam(pnh, "mounting/imu", mounting->imu);
-  mounting->dvl = mountParam(pnh, "mounting/dvl", mounting->dvl);
-  mounting->usbl = mountParam(pnh, "mounting/usbl", mounting->usbl);
-  auto v =
-      numberList(pnh, "mounting/depth_fwd/xyz",
-                 {mounting->depth_fwd.x(), mounting->depth_fwd.y(), mounting->depth_fwd.z()}, 3);
-  mounting->depth_fwd = Eigen::Vector3d(v[0], v[1], v[2]);
-  v = numberList(pnh, "mounting/depth_aft/xyz",
-                 {mounting->depth_aft.x(), mounting->depth_aft.y(), mounting->depth_aft.z()}, 3);
-  mounting->depth_aft = Eigen::Vector3d(v[0], v[1], v[2]);
-  v = numberList(pnh, "transponder/xyz",
-                 {mounting->transponder.x(), mounting->transponder.y(), mounting->transponder.z()},
-                 3);
-  mounting->transponder = Eigen::Vector3d(v[0], v[1], v[2]);
+  mounting->imu = mountParam(params, "mounting/imu", mounting->imu);
+  mounting->dvl = mountParam(params, "mounting/dvl", mounting->dvl);
+  mounting->usbl = mountParam(params, "mounting/usbl", mounting->usbl);
+  mounting->depth_fwd = pointParam(params, "mounting/depth_fwd/xyz", mounting->depth_fwd);
+  mounting->depth_aft = pointParam(params, "mounting/depth_aft/xyz", mounting->depth_aft);
+  mounting->transponder = pointParam(params, "transponder/xyz", mounting->transponder);
 
   NavFilterConfig c;
-  const double gravity = param(pnh, "water/gravity", 9.80665, 9.7, 9.9);
-  const double surface = param(pnh, "water/surface_pressure", 101325.0, 50000.0, 150000.0);
-  const auto depths = numberList(pnh, "water/profile_depths", {}, 0);
-  const auto densities = numberList(pnh, "water/profile_densities", {}, 0);
+  const double gravity = params.number("water/gravity", 9.80665, 9.7, 9.9, "m/s^2");
+  const double surface = params.number("water/surface_pressure", 101325.0, 50000.0, 150000.0, "Pa");
+  const auto depths = params.numbers("water/profile_depths", {}, 0, Range::any(), "m");
+  const auto densities = params.numbers("water/profile_densities", {}, 0, Range::any(), "kg/m^3");
   if (depths.size() != densities.size()) {
-    throw std::invalid_argument(
-        "parameters ~water/profile_depths and ~water/profile_densities must have equal length");
+    throw ParamError(params.field("water/profile_densities"),
+                     params.field("water/profile_depths") + " and " +
+                         params.field("water/profile_densities") + " must have equal length");
   }
-  const std::string ts_csv = stringParam(pnh, "water/ts_csv", std::string());
-  const bool extrapolate = boolParam(pnh, "water/extrapolate_salinity", false);
+  const std::string ts_csv = params.text("water/ts_csv", std::string());
+  const bool extrapolate = params.flag("water/extrapolate_salinity", false);
+  // Read (and checked) even when a profile overrides it: the documented YAML sets it.
+  const double density = params.number("water/density", 1000.0, 900.0, 1400.0, "kg/m^3");
   if (!ts_csv.empty()) {
     std::vector<TemperatureSalinityPoint> ts;
     std::string error;
     if (!readTemperatureSalinityCsv(ts_csv, &ts, &error)) {
-      throw std::invalid_argument("parameter ~water/ts_csv: " + error);
+      throw ParamError(params.field("water/ts_csv"), params.field("water/ts_csv") + ": " + error);
     }
     c.water = WaterColumn::fromTemperatureSalinity(ts, gravity, surface, 200.0, extrapolate);
   } else if (!depths.empty()) {
@@ -236,88 +183,106 @@ NavFilterConfig loadConfig(const XmlRpc::XmlRpcValue& pnh, Mounting* mounting, R
     for (std::size_t i = 0; i < depths.size(); ++i) profile.push_back({depths[i], densities[i]});
     c.water = WaterColumn::fromDensityProfile(profile, gravity, surface);
   } else {
-    c.water = WaterColumn(param(pnh, "water/density", 1000.0, 900.0, 1400.0), gravity, surface);
+    c.water = WaterColumn(density, gravity, surface);
   }
   c.odom.gravity = gravity;
 
-  c.odom.accel_noise = param(pnh, "odom/accel_noise", c.odom.accel_noise, 1e-6, 10.0);
-  c.odom.accel_bias_walk = param(pnh, "odom/accel_bias_walk", c.odom.accel_bias_walk, 0.0, 1.0);
-  c.odom.dvl_sigma = param(pnh, "odom/dvl_sigma", c.odom.dvl_sigma, 1e-6, 1.0);
-  c.odom.dvl_sigma_scale = param(pnh, "odom/dvl_sigma_scale", c.odom.dvl_sigma_scale, 0.0, 0.5);
-  c.odom.drift_fraction = param(pnh, "odom/drift_fraction", c.odom.drift_fraction, 0.0, 0.5);
-  c.dvl.min_altitude = param(pnh, "dvl/min_altitude", c.dvl.min_altitude, 0.0, 50.0);
-  c.dvl.max_altitude = param(pnh, "dvl/max_altitude", c.dvl.max_altitude, 0.0, 1000.0);
-  c.dvl.min_beams = intParam(pnh, "dvl/min_beams", c.dvl.min_beams, 3, 4);
-  c.depth.sigma = param(pnh, "depth/sigma", c.depth.sigma, 1e-5, 1.0);
+  c.odom.accel_noise =
+      params.number("odom/accel_noise", c.odom.accel_noise, 1e-6, 10.0, "m/s^2/sqrt(Hz)");
+  c.odom.accel_bias_walk =
+      params.number("odom/accel_bias_walk", c.odom.accel_bias_walk, 0.0, 1.0, "m/s^2/sqrt(s)");
+  c.odom.dvl_sigma = params.number("odom/dvl_sigma", c.odom.dvl_sigma, 1e-6, 1.0, "m/s");
+  c.odom.dvl_sigma_scale = params.number("odom/dvl_sigma_scale", c.odom.dvl_sigma_scale, 0.0, 0.5);
+  c.odom.drift_fraction = params.number("odom/drift_fraction", c.odom.drift_fraction, 0.0, 0.5);
+  c.dvl.min_altitude = params.number("dvl/min_altitude", c.dvl.min_altitude, 0.0, 50.0, "m");
+  c.dvl.max_altitude = params.number("dvl/max_altitude", c.dvl.max_altitude, 0.0, 1000.0, "m");
+  c.dvl.min_beams = static_cast<int>(params.integer("dvl/min_beams", c.dvl.min_beams, 3, 4));
+  c.depth.sigma = params.number("depth/sigma", c.depth.sigma, 1e-5, 1.0, "m");
   c.depth.disagreement_bound =
-      param(pnh, "depth/disagreement_bound", c.depth.disagreement_bound, 0.01, 100.0);
-  c.depth.jump_threshold = param(pnh, "depth/jump_threshold", c.depth.jump_threshold, 0.01, 100.0);
-  c.depth.stuck_window = param(pnh, "depth/stuck_window", c.depth.stuck_window, 0.1, 600.0);
-  c.usbl.sigma_constant = param(pnh, "usbl/sigma_constant", c.usbl.sigma_constant, 0.01, 100.0);
-  c.usbl.sigma_per_range = param(pnh, "usbl/sigma_per_range", c.usbl.sigma_per_range, 0.0, 1.0);
+      params.number("depth/disagreement_bound", c.depth.disagreement_bound, 0.01, 100.0, "m");
+  c.depth.jump_threshold =
+      params.number("depth/jump_threshold", c.depth.jump_threshold, 0.01, 100.0, "m");
+  c.depth.stuck_window = params.number("depth/stuck_window", c.depth.stuck_window, 0.1, 600.0, "s");
+  c.usbl.sigma_constant =
+      params.number("usbl/sigma_constant", c.usbl.sigma_constant, 0.01, 100.0, "m");
+  c.usbl.sigma_per_range = params.number("usbl/sigma_per_range", c.usbl.sigma_per_range, 0.0, 1.0);
   c.usbl.heading_error_sigma =
-      param(pnh, "usbl/heading_error_sigma", c.usbl.heading_error_sigma, 0.0, 0.5);
+      params.number("usbl/heading_error_sigma", c.usbl.heading_error_sigma, 0.0, 0.5, "rad");
   c.usbl.heading_error_walk =
-      param(pnh, "usbl/heading_error_walk", c.usbl.heading_error_walk, 0.0, 0.01);
+      params.number("usbl/heading_error_walk", c.usbl.heading_error_walk, 0.0, 0.01, "rad/sqrt(s)");
   c.usbl.scale_error_sigma =
-      param(pnh, "usbl/scale_error_sigma", c.usbl.scale_error_sigma, 0.0, 0.1);
+      params.number("usbl/scale_error_sigma", c.usbl.scale_error_sigma, 0.0, 0.1);
   c.usbl.scale_error_walk =
-      param(pnh, "usbl/scale_error_walk", c.usbl.scale_error_walk, 0.0, 0.001);
-  c.usbl.gate_chi2 = param(pnh, "usbl/gate_chi2", c.usbl.gate_chi2, 1.0, 1000.0);
-  c.usbl.gate_cap_sigma = param(pnh, "usbl/gate_cap_sigma", c.usbl.gate_cap_sigma, 0.1, 1000.0);
-  c.usbl.bias_chi2 = param(pnh, "usbl/bias_chi2", c.usbl.bias_chi2, 1.0, 1000.0);
-  c.usbl.window_size = intParam(pnh, "usbl/window_size", c.usbl.window_size, 1, 100);
-  c.usbl.confirm_count = intParam(pnh, "usbl/confirm_count", c.usbl.confirm_count, 0, 50);
-  c.usbl.hold_timeout = param(pnh, "usbl/hold_timeout", c.usbl.hold_timeout, 0.0, 600.0);
-  c.usbl.max_fix_age = param(pnh, "usbl/max_fix_age", c.usbl.max_fix_age, 0.1, 3600.0);
+      params.number("usbl/scale_error_walk", c.usbl.scale_error_walk, 0.0, 0.001, "1/sqrt(s)");
+  c.usbl.gate_chi2 = params.number("usbl/gate_chi2", c.usbl.gate_chi2, 1.0, 1000.0);
+  c.usbl.gate_cap_sigma =
+      params.number("usbl/gate_cap_sigma", c.usbl.gate_cap_sigma, 0.1, 1000.0, "m");
+  c.usbl.bias_chi2 = params.number("usbl/bias_chi2", c.usbl.bias_chi2, 1.0, 1000.0);
+  c.usbl.window_size =
+      static_cast<int>(params.integer("usbl/window_size", c.usbl.window_size, 1, 100));
+  c.usbl.confirm_count =
+      static_cast<int>(params.integer("usbl/confirm_count", c.usbl.confirm_count, 0, 50));
+  c.usbl.hold_timeout = params.number("usbl/hold_timeout", c.usbl.hold_timeout, 0.0, 600.0, "s");
+  c.usbl.max_fix_age = params.number("usbl/max_fix_age", c.usbl.max_fix_age, 0.1, 3600.0, "s");
 
-  if (const XmlRpc::XmlRpcValue* found = findParam(pnh, "usbl/no_trust_zones")) {
-    const XmlRpc::XmlRpcValue& zones = *found;
-    if (zones.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      throw std::invalid_argument("parameter ~usbl/no_trust_zones must be a list of polygons");
+  if (const ParamValue* zones = params.raw("usbl/no_trust_zones")) {
+    const std::string field = params.field("usbl/no_trust_zones");
+    if (zones->type() != ParamValue::Type::kList) {
+      throw ParamError(field, field + " must be a list of polygons");
     }
-    for (int i = 0; i < zones.size(); ++i) {
-      const std::string name = "usbl/no_trust_zones[" + std::to_string(i) + "]";
-      if (zones[i].getType() != XmlRpc::XmlRpcValue::TypeArray || zones[i].size() < 3) {
-        throw std::invalid_argument("parameter ~" + name + " must list at least 3 [x, y] points");
-      }
+    for (std::size_t i = 0; i < zones->items().size(); ++i) {
       NoTrustPolygon poly;
-      for (int k = 0; k < zones[i].size(); ++k) poly.vertices.push_back(point2(zones[i][k], name));
+      poly.vertices = points2(zones->items()[i], field + "[" + std::to_string(i) + "]", 3);
       c.usbl.no_trust_zones.push_back(poly);
     }
   }
-  if (const XmlRpc::XmlRpcValue* found = findParam(pnh, "usbl/reflectors")) {
-    const XmlRpc::XmlRpcValue& reflectors = *found;
-    // Each entry: a polyline [[x, y], ...] (e.g. the glacier face); `usbl/reflector_clearance`.
-    const double clearance = param(pnh, "usbl/reflector_clearance", 30.0, 0.0, 10000.0);
-    if (reflectors.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      throw std::invalid_argument("parameter ~usbl/reflectors must be a list of polylines");
+  // Each entry of usbl/reflectors: a polyline [[x, y], ...] (e.g. the glacier face).
+  const double clearance = params.number("usbl/reflector_clearance", 30.0, 0.0, 10000.0, "m");
+  if (const ParamValue* reflectors = params.raw("usbl/reflectors")) {
+    const std::string field = params.field("usbl/reflectors");
+    if (reflectors->type() != ParamValue::Type::kList) {
+      throw ParamError(field, field + " must be a list of polylines");
     }
-    for (int i = 0; i < reflectors.size(); ++i) {
-      const std::string name = "usbl/reflectors[" + std::to_string(i) + "]";
-      if (reflectors[i].getType() != XmlRpc::XmlRpcValue::TypeArray || reflectors[i].size() < 2) {
-        throw std::invalid_argument("parameter ~" + name + " must list at least 2 [x, y] points");
-      }
-      for (int k = 0; k + 1 < reflectors[i].size(); ++k) {
+    for (std::size_t i = 0; i < reflectors->items().size(); ++i) {
+      const auto points = points2(reflectors->items()[i], field + "[" + std::to_string(i) + "]", 2);
+      for (std::size_t k = 0; k + 1 < points.size(); ++k) {
         Reflector r;
-        r.a = point2(reflectors[i][k], name);
-        r.b = point2(reflectors[i][k + 1], name);
+        r.a = points[k];
+        r.b = points[k + 1];
         r.clearance = clearance;
         c.usbl.reflectors.push_back(r);
       }
     }
   }
-  const auto init = numberList(pnh, "initial_position", {0.0, 0.0, -5.0}, 3);
+  const auto init = params.numbers("initial_position", {0.0, 0.0, -5.0}, 3, Range::any(), "m");
   c.initial_position = Eigen::Vector3d(init[0], init[1], init[2]);
   c.initial_horizontal_sigma =
-      param(pnh, "initial_horizontal_sigma", c.initial_horizontal_sigma, 0.0, 1e4);
-  c.aided_timeout = param(pnh, "aided_timeout", c.aided_timeout, 0.1, 3600.0);
-  c.restore_speed_sigma = param(pnh, "restore_speed_sigma", c.restore_speed_sigma, 0.0, 10.0);
+      params.number("initial_horizontal_sigma", c.initial_horizontal_sigma, 0.0, 1e4, "m");
+  c.aided_timeout = params.number("aided_timeout", c.aided_timeout, 0.1, 3600.0, "s");
+  c.restore_speed_sigma =
+      params.number("restore_speed_sigma", c.restore_speed_sigma, 0.0, 10.0, "m/s");
   c.restore_drag_per_mass =
-      param(pnh, "restore_drag_per_mass", c.restore_drag_per_mass, 0.0, 100.0);
+      params.number("restore_drag_per_mass", c.restore_drag_per_mass, 0.0, 100.0, "1/m");
   applyMounting(*mounting, &c);
   c.validate();
   return c;
+}
+
+NodeletParams loadNodeletParams(ParamReader& params) {
+  NodeletParams p;
+  p.publish_tf = params.flag("publish_tf", p.publish_tf);
+  p.use_tf_mounting = params.flag("use_tf_mounting", p.use_tf_mounting);
+  p.tf_wait = params.number("tf_wait", p.tf_wait, 0.0, 120.0, "s");
+  p.checkpoint_file = params.text("checkpoint_file", p.checkpoint_file);
+  p.checkpoint_period = params.number("checkpoint_period", p.checkpoint_period, 0.05, 3600.0, "s");
+  p.resume_max_age = params.number("resume_max_age", p.resume_max_age, Range::atLeast(0.0), "s");
+  p.orientation_sigma =
+      params.number("orientation_sigma", p.orientation_sigma, Range::atLeast(0.0), "rad");
+  p.rate_sigma = params.number("rate_sigma", p.rate_sigma, Range::atLeast(0.0), "rad/s");
+  p.status_rate = params.number("status_rate", p.status_rate, 0.1, 100.0, "Hz");
+  p.odom_decimation =
+      static_cast<int>(params.integer("odom_decimation", p.odom_decimation, 1, 1000));
+  return p;
 }
 
 ImuSample toCore(const sensor_msgs::Imu& msg, const Eigen::Isometry3d& imu_in_base) {
