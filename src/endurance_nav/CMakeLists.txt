@@ -26,6 +26,9 @@ set(ROS_DEPS
 )
 find_package(catkin REQUIRED COMPONENTS ${ROS_DEPS})
 find_package(Eigen3 REQUIRED)
+# Geometry (USBL masks) and math (chi-square quantiles) in the core are header-only; no public
+# header includes Boost.
+find_package(Boost REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 find_package(benchmark QUIET)
@@ -37,7 +40,7 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: no ROS header anywhere in these sources (endurance_common/params.h is ROS-free).
 add_library(${PROJECT_NAME}_core

@@ -2,12 +2,22 @@
 
 #include <endurance_common/params.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <boost/geometry/algorithms/covered_by.hpp>
+#include <boost/geometry/algorithms/distance.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+#include <boost/geometry/strategies/strategies.hpp>
+#include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace endurance_nav {
 
@@ -17,55 +27,37 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// chi-square quantile at 99.9 % (Wilson-Hilferty), good to a few percent for dof >= 2.
-double chi2Quantile999(int dof) {
-  const double k = static_cast<double>(std::max(dof, 1));
-  const double z = 3.090;
-  const double a = 2.0 / (9.0 * k);
-  return k * std::pow(1.0 - a + z * std::sqrt(a), 3);
-}
-
 double mahalanobis2(const Eigen::Vector2d& v, const Eigen::Matrix2d& s) {
   const double det = s.determinant();
   if (!(det > 0.0)) return std::numeric_limits<double>::infinity();
   return v.dot(s.inverse() * v);
 }
 
-/// Closed-form eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending).
-void symmetricEigen2(const Eigen::Matrix2d& m, Eigen::Vector2d* values, Eigen::Matrix2d* vectors) {
-  const double a = m(0, 0), b = 0.5 * (m(0, 1) + m(1, 0)), c = m(1, 1);
-  const double mean = 0.5 * (a + c);
-  const double radius = std::hypot(0.5 * (a - c), b);
-  *values = Eigen::Vector2d(mean - radius, mean + radius);
-  Eigen::Vector2d v_max;
-  if (std::abs(b) > 1e-15 * (std::abs(a) + std::abs(c) + 1e-300)) {
-    v_max = Eigen::Vector2d((*values)(1) - c, b).normalized();
-  } else {
-    v_max = a >= c ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
-  }
-  vectors->col(1) = v_max;
-  vectors->col(0) = Eigen::Vector2d(-v_max.y(), v_max.x());
-}
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+// Open (the first vertex is not repeated); the winding does not matter for covered_by.
+using Ring = bg::model::ring<Point, true, false>;
+using Segment = bg::model::segment<Point>;
 
-bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
+Point toPoint(const Eigen::Vector2d& v) { return Point(v.x(), v.y()); }
+
+/// Inside or on the boundary of the polygon.
+bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
+  Ring ring;
+  for (const Eigen::Vector2d& v : polygon) ring.push_back(toPoint(v));
+  return bg::covered_by(toPoint(p), ring);
 }
 
 double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  return bg::distance(toPoint(p), Segment(toPoint(a), toPoint(b)));
+}
+
+/// Eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending), closed form.
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> symmetricEigen(const Eigen::Matrix2d& m) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+  eig.computeDirect(0.5 * (m + m.transpose()));
+  return eig;
 }
 
 }  // namespace
@@ -91,19 +83,15 @@ const char* verdictName(FixVerdict verdict) {
 }
 
 Eigen::Matrix2d clampPsd(const Eigen::Matrix2d& m) {
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(m, &ev, &vec);
-  ev = ev.cwiseMax(0.0);
-  return vec * ev.asDiagonal() * vec.transpose();
+  const auto eig = symmetricEigen(m);
+  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0);
+  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 Eigen::Matrix2d capCovariance(const Eigen::Matrix2d& covariance, double max_sigma) {
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(covariance, &ev, &vec);
-  ev = ev.cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
-  return vec * ev.asDiagonal() * vec.transpose();
+  const auto eig = symmetricEigen(covariance);
+  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
+  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 void UsblConfig::validate() const {
@@ -201,6 +189,9 @@ FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
 
 UsblAiding::UsblAiding(const UsblConfig& config) : config_(config) {
   config_.validate();
+  // The scatter of reacquire_count fixes about their mean: chi-square with 2 (n - 1) dof, 99.9 %.
+  reacquire_scatter_chi2_ =
+      boost::math::quantile(boost::math::chi_squared(2.0 * (config_.reacquire_count - 1)), 0.999);
   if (config_.transponders.empty()) {
     if (!config_.require_transponder_id) {
       transponders_.push_back({std::string(), config_.transponder_position});
@@ -527,11 +518,8 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
   const Eigen::Matrix2d p = h_newest *
                             propagatedCovariance(newest.odom_covariance, newest.report.stamp) *
                             h_newest.transpose();
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(p, &ev, &vec);
   // Only when the cap is what keeps the fixes out: otherwise the gate spoke with full knowledge.
-  if (ev(1) <= config_.gate_cap_sigma * config_.gate_cap_sigma) return;
+  if (symmetricEigen(p).eigenvalues()(1) <= config_.gate_cap_sigma * config_.gate_cap_sigma) return;
   Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
   Eigen::Vector2d info_nu = Eigen::Vector2d::Zero();
   for (const auto& c : recent_rejections_) {
@@ -547,7 +535,7 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
     scatter += mahalanobis2(c.offset_measurement - predictFix(x_, c.d, c.transponder_xy) - nu_bar,
                             c.noise);
   }
-  if (scatter > chi2Quantile999(2 * (static_cast<int>(n) - 1))) return;
+  if (scatter > reacquire_scatter_chi2_) return;
   if (!(mahalanobis2(nu_bar, p + r_bar) <= config_.gate_chi2)) return;
   for (auto& c : recent_rejections_) {
     fuse(c);

@@ -256,6 +256,7 @@ class UsblAiding {
   std::deque<Candidate> recent_rejections_;  // consecutive gate/bias rejections
   std::vector<std::deque<double>> sector_bias_stamps_;
   std::vector<double> sector_distrust_until_;
+  double reacquire_scatter_chi2_ = 0.0;  // chi-square 99.9 % quantile, 2 (reacquire_count - 1) dof
 };
 
 /// Largest-eigenvalue cap of a 2x2 covariance (shape kept).
