@@ -182,7 +182,6 @@ FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
   const Eigen::Vector2d dxy = d.head<2>();
   g.vehicle_xy = transponder.head<2>() - dxy - arm.head<2>();
   g.bearing = std::atan2(-dxy.y(), -dxy.x());
-  g.to_transponder = transponder.head<2>() - g.vehicle_xy;
   g.valid = g.vehicle_xy.allFinite();
   return g;
 }

@@ -149,9 +149,6 @@ struct FixGeometry {
   double range = 0.0;                                    // [m] slant
   double bearing = 0.0;  // [rad] from the transponder to the vehicle, ENU
   double sigma = 0.0;    // [m]
-  // [m] horizontal vector from the vehicle (base_link) to the transponder as the fix rotates it
-  // into map (by the AHRS heading): transponder xy - vehicle_xy.
-  Eigen::Vector2d to_transponder = Eigen::Vector2d::Zero();
 };
 
 /// The geometry of `fix` of the transponder at `transponder` [m] map (step 1).
