@@ -26,9 +26,9 @@ set(ROS_DEPS
 )
 find_package(catkin REQUIRED COMPONENTS ${ROS_DEPS})
 find_package(Eigen3 REQUIRED)
-# Geometry (USBL masks) and math (chi-square quantiles) in the core are header-only; no public
-# header includes Boost.
-find_package(Boost REQUIRED)
+# Geometry (USBL masks) and math (chi-square quantiles) in the core are header-only; nav_replay
+# parses its options with program_options. No public header includes Boost.
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 find_package(benchmark QUIET)
@@ -69,7 +69,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRA
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 add_executable(nav_replay tools/nav_replay.cpp)
-target_link_libraries(nav_replay ${PROJECT_NAME}_ros)
+target_link_libraries(nav_replay ${PROJECT_NAME}_ros ${Boost_PROGRAM_OPTIONS_LIBRARY})
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
