@@ -10,6 +10,7 @@ endif()
 set(ROS_DEPS
   diagnostic_msgs
   diagnostic_updater
+  endurance_common
   endurance_msgs
   geometry_msgs
   nav_msgs
@@ -25,6 +26,9 @@ set(ROS_DEPS
 )
 find_package(catkin REQUIRED COMPONENTS ${ROS_DEPS})
 find_package(Eigen3 REQUIRED)
+# Geometry (USBL masks) and math (chi-square quantiles) in the core are header-only; nav_replay
+# parses its options with program_options. No public header includes Boost.
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 find_package(benchmark QUIET)
@@ -36,9 +40,9 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: no ROS header anywhere in these sources.
+# ROS-free core: no ROS header anywhere in these sources (endurance_common/params.h is ROS-free).
 add_library(${PROJECT_NAME}_core
   src/checkpoint.cpp
   src/depth_fusion.cpp
@@ -70,7 +74,7 @@ target_link_libraries(nav_filter_node ${catkin_LIBRARIES})
 add_dependencies(nav_filter_node ${PROJECT_NAME}_nodelet)
 
 add_executable(nav_replay tools/nav_replay.cpp)
-target_link_libraries(nav_replay ${PROJECT_NAME}_ros)
+target_link_libraries(nav_replay ${PROJECT_NAME}_ros ${Boost_PROGRAM_OPTIONS_LIBRARY})
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

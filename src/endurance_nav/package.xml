@@ -12,8 +12,11 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <!-- Geometry and math (header-only) in the core, program_options in nav_replay. -->
+  <depend>boost</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
+  <depend>endurance_common</depend>
   <depend>endurance_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

@@ -1,32 +1,31 @@
 #include "endurance_nav/usbl_aiding.h"
 
+#include <endurance_common/params.h>
+
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <boost/geometry/algorithms/covered_by.hpp>
+#include <boost/geometry/algorithms/distance.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+#include <boost/geometry/strategies/strategies.hpp>
+#include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace endurance_nav {
+
+using endurance_common::checkRange;
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-void requireRange(double value, double lo, double hi, const char* name) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument(std::string("usbl aiding: ") + name + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                std::to_string(value));
-  }
-}
-
-/// chi-square quantile at 99.9 % (Wilson-Hilferty), good to a few percent for dof >= 2.
-double chi2Quantile999(int dof) {
-  const double k = static_cast<double>(std::max(dof, 1));
-  const double z = 3.090;
-  const double a = 2.0 / (9.0 * k);
-  return k * std::pow(1.0 - a + z * std::sqrt(a), 3);
-}
 
 double mahalanobis2(const Eigen::Vector2d& v, const Eigen::Matrix2d& s) {
   const double det = s.determinant();
@@ -34,41 +33,31 @@ double mahalanobis2(const Eigen::Vector2d& v, const Eigen::Matrix2d& s) {
   return v.dot(s.inverse() * v);
 }
 
-/// Closed-form eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending).
-void symmetricEigen2(const Eigen::Matrix2d& m, Eigen::Vector2d* values, Eigen::Matrix2d* vectors) {
-  const double a = m(0, 0), b = 0.5 * (m(0, 1) + m(1, 0)), c = m(1, 1);
-  const double mean = 0.5 * (a + c);
-  const double radius = std::hypot(0.5 * (a - c), b);
-  *values = Eigen::Vector2d(mean - radius, mean + radius);
-  Eigen::Vector2d v_max;
-  if (std::abs(b) > 1e-15 * (std::abs(a) + std::abs(c) + 1e-300)) {
-    v_max = Eigen::Vector2d((*values)(1) - c, b).normalized();
-  } else {
-    v_max = a >= c ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
-  }
-  vectors->col(1) = v_max;
-  vectors->col(0) = Eigen::Vector2d(-v_max.y(), v_max.x());
-}
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+// Open (the first vertex is not repeated); the winding does not matter for covered_by.
+using Ring = bg::model::ring<Point, true, false>;
+using Segment = bg::model::segment<Point>;
 
-bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
+Point toPoint(const Eigen::Vector2d& v) { return Point(v.x(), v.y()); }
+
+/// Inside or on the boundary of the polygon.
+bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
+  Ring ring;
+  for (const Eigen::Vector2d& v : polygon) ring.push_back(toPoint(v));
+  return bg::covered_by(toPoint(p), ring);
 }
 
 double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  return bg::distance(toPoint(p), Segment(toPoint(a), toPoint(b)));
+}
+
+/// Eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending), closed form.
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> symmetricEigen(const Eigen::Matrix2d& m) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+  eig.computeDirect(0.5 * (m + m.transpose()));
+  return eig;
 }
 
 }  // namespace
@@ -94,19 +83,15 @@ const char* verdictName(FixVerdict verdict) {
 }
 
 Eigen::Matrix2d clampPsd(const Eigen::Matrix2d& m) {
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(m, &ev, &vec);
-  ev = ev.cwiseMax(0.0);
-  return vec * ev.asDiagonal() * vec.transpose();
+  const auto eig = symmetricEigen(m);
+  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0);
+  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 Eigen::Matrix2d capCovariance(const Eigen::Matrix2d& covariance, double max_sigma) {
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(covariance, &ev, &vec);
-  ev = ev.cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
-  return vec * ev.asDiagonal() * vec.transpose();
+  const auto eig = symmetricEigen(covariance);
+  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
+  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 void UsblConfig::validate() const {
@@ -131,26 +116,26 @@ void UsblConfig::validate() const {
   if (!mounting.coeffs().allFinite() || std::abs(mounting.norm() - 1.0) > 1e-3) {
     throw std::invalid_argument("usbl aiding: mounting must be a unit quaternion");
   }
-  requireRange(sigma_constant, 0.01, 100.0, "sigma_constant");
-  requireRange(sigma_per_range, 0.0, 1.0, "sigma_per_range");
-  requireRange(min_range, 0.0, 100.0, "min_range");
-  requireRange(max_range, min_range + 1.0, 20000.0, "max_range");
-  requireRange(heading_error_sigma, 0.0, 0.5, "heading_error_sigma");
-  requireRange(heading_error_walk, 0.0, 0.01, "heading_error_walk");
-  requireRange(scale_error_sigma, 0.0, 0.1, "scale_error_sigma");
-  requireRange(scale_error_walk, 0.0, 0.001, "scale_error_walk");
-  requireRange(gate_chi2, 1.0, 1000.0, "gate_chi2");
-  requireRange(gate_cap_sigma, 0.1, 1000.0, "gate_cap_sigma");
-  requireRange(bias_chi2, 1.0, 1000.0, "bias_chi2");
-  requireRange(window_size, 1, 100, "window_size");
-  requireRange(window_time, 1.0, 3600.0, "window_time");
-  requireRange(confirm_count, 0, 50, "confirm_count");
-  requireRange(hold_timeout, 0.0, 600.0, "hold_timeout");
-  requireRange(max_fix_age, 0.1, 3600.0, "max_fix_age");
-  requireRange(sector_count, 1, 360, "sector_count");
-  requireRange(sector_distrust_count, 1, 1000, "sector_distrust_count");
-  requireRange(sector_memory, 0.0, 36000.0, "sector_memory");
-  requireRange(reacquire_count, 2, 1000, "reacquire_count");
+  checkRange("usbl sigma_constant", sigma_constant, 0.01, 100.0, "m");
+  checkRange("usbl sigma_per_range", sigma_per_range, 0.0, 1.0);
+  checkRange("usbl min_range", min_range, 0.0, 100.0, "m");
+  checkRange("usbl max_range", max_range, min_range + 1.0, 20000.0, "m");
+  checkRange("usbl heading_error_sigma", heading_error_sigma, 0.0, 0.5, "rad");
+  checkRange("usbl heading_error_walk", heading_error_walk, 0.0, 0.01, "rad/sqrt(s)");
+  checkRange("usbl scale_error_sigma", scale_error_sigma, 0.0, 0.1);
+  checkRange("usbl scale_error_walk", scale_error_walk, 0.0, 0.001, "1/sqrt(s)");
+  checkRange("usbl gate_chi2", gate_chi2, 1.0, 1000.0);
+  checkRange("usbl gate_cap_sigma", gate_cap_sigma, 0.1, 1000.0, "m");
+  checkRange("usbl bias_chi2", bias_chi2, 1.0, 1000.0);
+  checkRange("usbl window_size", window_size, 1, 100);
+  checkRange("usbl window_time", window_time, 1.0, 3600.0, "s");
+  checkRange("usbl confirm_count", confirm_count, 0, 50);
+  checkRange("usbl hold_timeout", hold_timeout, 0.0, 600.0, "s");
+  checkRange("usbl max_fix_age", max_fix_age, 0.1, 3600.0, "s");
+  checkRange("usbl sector_count", sector_count, 1, 360);
+  checkRange("usbl sector_distrust_count", sector_distrust_count, 1, 1000);
+  checkRange("usbl sector_memory", sector_memory, 0.0, 36000.0, "s");
+  checkRange("usbl reacquire_count", reacquire_count, 2, 1000);
   for (std::size_t i = 0; i < no_trust_zones.size(); ++i) {
     if (no_trust_zones[i].vertices.size() < 3) {
       throw std::invalid_argument("usbl aiding: no_trust_zones[" + std::to_string(i) +
@@ -197,13 +182,15 @@ FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
   const Eigen::Vector2d dxy = d.head<2>();
   g.vehicle_xy = transponder.head<2>() - dxy - arm.head<2>();
   g.bearing = std::atan2(-dxy.y(), -dxy.x());
-  g.to_transponder = transponder.head<2>() - g.vehicle_xy;
   g.valid = g.vehicle_xy.allFinite();
   return g;
 }
 
 UsblAiding::UsblAiding(const UsblConfig& config) : config_(config) {
   config_.validate();
+  // The scatter of reacquire_count fixes about their mean: chi-square with 2 (n - 1) dof, 99.9 %.
+  reacquire_scatter_chi2_ =
+      boost::math::quantile(boost::math::chi_squared(2.0 * (config_.reacquire_count - 1)), 0.999);
   if (config_.transponders.empty()) {
     if (!config_.require_transponder_id) {
       transponders_.push_back({std::string(), config_.transponder_position});
@@ -530,11 +517,8 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
   const Eigen::Matrix2d p = h_newest *
                             propagatedCovariance(newest.odom_covariance, newest.report.stamp) *
                             h_newest.transpose();
-  Eigen::Vector2d ev;
-  Eigen::Matrix2d vec;
-  symmetricEigen2(p, &ev, &vec);
   // Only when the cap is what keeps the fixes out: otherwise the gate spoke with full knowledge.
-  if (ev(1) <= config_.gate_cap_sigma * config_.gate_cap_sigma) return;
+  if (symmetricEigen(p).eigenvalues()(1) <= config_.gate_cap_sigma * config_.gate_cap_sigma) return;
   Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
   Eigen::Vector2d info_nu = Eigen::Vector2d::Zero();
   for (const auto& c : recent_rejections_) {
@@ -550,7 +534,7 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
     scatter += mahalanobis2(c.offset_measurement - predictFix(x_, c.d, c.transponder_xy) - nu_bar,
                             c.noise);
   }
-  if (scatter > chi2Quantile999(2 * (static_cast<int>(n) - 1))) return;
+  if (scatter > reacquire_scatter_chi2_) return;
   if (!(mahalanobis2(nu_bar, p + r_bar) <= config_.gate_chi2)) return;
   for (auto& c : recent_rejections_) {
     fuse(c);

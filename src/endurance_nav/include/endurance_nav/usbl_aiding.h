@@ -149,9 +149,6 @@ struct FixGeometry {
   double range = 0.0;                                    // [m] slant
   double bearing = 0.0;  // [rad] from the transponder to the vehicle, ENU
   double sigma = 0.0;    // [m]
-  // [m] horizontal vector from the vehicle (base_link) to the transponder as the fix rotates it
-  // into map (by the AHRS heading): transponder xy - vehicle_xy.
-  Eigen::Vector2d to_transponder = Eigen::Vector2d::Zero();
 };
 
 /// The geometry of `fix` of the transponder at `transponder` [m] map (step 1).
@@ -256,6 +253,7 @@ class UsblAiding {
   std::deque<Candidate> recent_rejections_;  // consecutive gate/bias rejections
   std::vector<std::deque<double>> sector_bias_stamps_;
   std::vector<double> sector_distrust_until_;
+  double reacquire_scatter_chi2_ = 0.0;  // chi-square 99.9 % quantile, 2 (reacquire_count - 1) dof
 };
 
 /// Largest-eigenvalue cap of a 2x2 covariance (shape kept).
