@@ -26,6 +26,11 @@ for exe in devel/lib/*/bench_*; do
   fi
   grep -E '^BENCH ' "$out/$name.log" || true
 done
+# The benchmarks the READMEs' figures come from: a missing one is a failure, not a silent skip.
+for exe in devel/lib/endurance_dock/bench_dock devel/lib/endurance_system_tests/bench_dock_dynamics \
+  devel/lib/endurance_system_tests/bench_nav_missions; do
+  [ -x "$exe" ] || { echo "bench: $exe was not built" >&2; status=1; }
+done
 for script in test/bench/*.sh; do
   [ -f "$script" ] || continue
   bash "$script" || status=1

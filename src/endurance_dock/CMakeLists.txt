@@ -102,21 +102,6 @@ if(benchmark_FOUND)
   install(TARGETS bench_dock RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
-# Ascents through the simulator's 6-DOF dynamics, camera renderer and the vehicle controller
-# (bench only: the one place this package links other packages' ROS-free cores).
-find_package(endurance_mission QUIET)
-find_package(endurance_sim QUIET)
-if(endurance_mission_FOUND AND endurance_sim_FOUND AND TARGET endurance_sim_camera)
-  add_executable(bench_dock_dynamics bench/bench_dock_dynamics.cpp)
-  target_compile_definitions(bench_dock_dynamics PRIVATE
-    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-  target_include_directories(bench_dock_dynamics SYSTEM PRIVATE ${endurance_mission_INCLUDE_DIRS}
-    ${endurance_sim_INCLUDE_DIRS})
-  target_link_libraries(bench_dock_dynamics ${PROJECT_NAME}_core endurance_mission_core
-    endurance_sim_camera endurance_sim_core ${OpenCV_LIBRARIES} Boost::program_options)
-  install(TARGETS bench_dock_dynamics RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
-
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_core
     test/test_main.cpp
@@ -139,8 +124,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_dock_nodes SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_dock_nodes ${catkin_LIBRARIES} ${OpenCV_LIBRARIES})
   add_dependencies(test_dock_nodes ${catkin_EXPORTED_TARGETS})
-  # Ascents through the full vehicle dynamics (lake_sim + controller + simulated camera).
-  add_rostest(test/dock_ascent_dynamics.test)
+  # Ascents through the full vehicle dynamics (lake_sim + controller + simulated camera):
+  # endurance_system_tests' dock_ascent_dynamics.test.
   # evaluate_tracker on a bag written by the test (rosbag writes without a master).
   catkin_add_gtest(${PROJECT_NAME}_test_evaluate_tracker
     test/test_main.cpp

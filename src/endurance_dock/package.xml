@@ -13,9 +13,6 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>actionlib</depend>
-  <!-- bench_dock_dynamics only: the simulator's and the controller's ROS-free cores -->
-  <build_depend>endurance_mission</build_depend>
-  <build_depend>endurance_sim</build_depend>
   <depend>boost</depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
@@ -37,13 +34,8 @@
   <depend>visualization_msgs</depend>
 
   <test_depend>actionlib_msgs</test_depend>
-  <test_depend>endurance_mission</test_depend>
-  <test_depend>endurance_sim</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>python3-yaml</test_depend>
-  <test_depend>robot_state_publisher</test_depend>
   <test_depend>roslaunch</test_depend>
-  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

@@ -103,9 +103,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   add_rostest(test/export_profiles.test)
   add_rostest(test/profiler_bad_parameter.test)
-  # End to end through the simulator's device emulators and the real drivers (needs endurance_sim
-  # and endurance_driver built).
-  add_rostest(test/profiler_e2e.test)
   add_rostest(test/profiler_node.test)
   roslaunch_add_file_check(launch)
   catkin_add_gtest(test_cast_sim test/test_cast_sim.cpp test/test_main.cpp)

@@ -28,8 +28,6 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>actionlib_msgs</test_depend>
-  <test_depend>endurance_driver</test_depend>
-  <test_depend>endurance_sim</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

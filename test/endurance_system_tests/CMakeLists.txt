@@ -5,7 +5,10 @@ add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS endurance_driver endurance_mission endurance_msgs
   endurance_nav endurance_sim roscpp sensor_msgs)
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(endurance_dock REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -30,6 +33,20 @@ target_compile_definitions(bench_nav_missions PRIVATE
   NAV_FILTER_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../src/endurance_nav/config/nav_filter.yaml")
 target_link_libraries(bench_nav_missions ${PROJECT_NAME}_harness pthread)
 
+# Randomized ascents through the simulator's dynamics and camera renderer, the docking core and
+# the vehicle controller (`make bench`). endurance_sim does not export its camera library, so the
+# bench builds only in this workspace (catkin_make), where the target exists.
+if(TARGET endurance_sim_camera)
+  add_executable(bench_dock_dynamics bench/bench_dock_dynamics.cpp)
+  target_compile_definitions(bench_dock_dynamics PRIVATE
+    LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+  target_include_directories(bench_dock_dynamics SYSTEM PRIVATE ${endurance_dock_INCLUDE_DIRS}
+    ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(bench_dock_dynamics endurance_dock_core endurance_mission_core
+    endurance_sim_camera endurance_sim_core ${OpenCV_LIBRARIES} Boost::program_options)
+  install(TARGETS bench_dock_dynamics RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 install(TARGETS bench_nav_missions ${PROJECT_NAME}_harness
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -53,6 +70,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(launch/launch_files.test)
   add_rostest(launch/sim_bringup.test)
   add_rostest(launch/sim_navigation.test)
+  # Docking through the full vehicle dynamics: lake_sim, the vehicle controller, the simulated
+  # camera, the light detector and the Dock action server.
+  add_rostest(launch/dock_ascent_dynamics.test)
+  # The profiler end to end through the device emulators and the real drivers.
+  add_rostest(launch/profiler_e2e.test)
   add_rostest(launch/overview_screenshot.test)
   add_rostest(launch/melt_hole_approach_screenshot.test)
 endif()

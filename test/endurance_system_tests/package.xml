@@ -8,7 +8,12 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>boost</build_depend>
   <build_depend>eigen</build_depend>
+  <!-- bench_dock_dynamics: the docking core; dock_ascent_dynamics.test: its nodes -->
+  <build_depend>endurance_dock</build_depend>
+  <exec_depend>endurance_dock</exec_depend>
+  <build_depend>libopencv-dev</build_depend>
   <depend>endurance_driver</depend>
   <depend>endurance_mission</depend>
   <depend>endurance_msgs</depend>
@@ -16,6 +21,15 @@
   <depend>endurance_sim</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>actionlib_msgs</test_depend>
+  <!-- profiler_e2e.test: the profiler through the drivers and the device emulators -->
+  <test_depend>endurance_sonde</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>visualization_msgs</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

@@ -207,4 +207,4 @@ class DockDynamics(unittest.TestCase):
 
 if __name__ == '__main__':
     rospy.init_node('test_dock_ascent_dynamics')
-    rosunit.unitrun('endurance_dock', 'dock_ascent_dynamics', DockDynamics)
+    rosunit.unitrun('endurance_system_tests', 'dock_ascent_dynamics', DockDynamics)

@@ -281,8 +281,8 @@ class TestProfilerEndToEnd(unittest.TestCase):
         import os
         import rospkg
         import yaml
-        path = os.path.join(rospkg.RosPack().get_path("endurance_sonde"), "..", "..", "rviz",
-                            "profiling.rviz")
+        package = rospkg.RosPack().get_path("endurance_system_tests")
+        path = os.path.join(package, "..", "..", "rviz", "profiling.rviz")
         with open(path) as f:
             displays = yaml.safe_load(f)["Visualization Manager"]["Displays"]
         topics = {}
@@ -319,4 +319,4 @@ class TestProfilerEndToEnd(unittest.TestCase):
 
 if __name__ == "__main__":
     import rostest
-    rostest.rosrun("endurance_sonde", "profiler_e2e", TestProfilerEndToEnd)
+    rostest.rosrun("endurance_system_tests", "profiler_e2e", TestProfilerEndToEnd)
