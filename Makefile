@@ -41,8 +41,17 @@ fuzz: deps
 format:
 	@find src -name '*.h' -o -name '*.cpp' | xargs clang-format -i
 
+# catkin_lint on every package, and the arrow rule of docs/ARCHITECTURE.md: only
+# endurance_system_tests may depend on endurance_sim.
 lint: deps
 	@source scripts/env.sh && for p in src/*/; do catkin_lint -W2 --strict $$p || exit 1; done
+	@status=0; for f in src/*/package.xml; do \
+	  pkg=$$(basename $$(dirname $$f)); \
+	  [ "$$pkg" = endurance_system_tests ] && continue; \
+	  if grep -Eq '<([a-z_]+_)?depend>[[:space:]]*endurance_sim[[:space:]]*</' $$f; then \
+	    echo "lint: $$pkg depends on endurance_sim (only endurance_system_tests may)"; status=1; \
+	  fi; \
+	done; exit $$status
 
 clean:
 	rm -rf build devel build.log
