@@ -24,6 +24,9 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: thrust allocation, controller, vehicle model loader.
 add_library(${PROJECT_NAME}_core
+  src/executive.cpp
+  src/ice_pick.cpp
+  src/mission_plan.cpp
   src/thrust_allocator.cpp
   src/vehicle_config.cpp
   src/vehicle_controller.cpp
@@ -64,6 +67,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_controller ${PROJECT_NAME}_core)
   catkin_add_gtest(test_waypoint_follower test/test_waypoint_follower.cpp test/test_main.cpp)
   target_link_libraries(test_waypoint_follower ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_mission_plan test/test_mission_plan.cpp)
+  target_link_libraries(test_mission_plan ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_executive test/test_executive.cpp)
+  target_link_libraries(test_executive ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_ice_pick test/test_ice_pick.cpp)
+  target_link_libraries(test_ice_pick ${PROJECT_NAME}_core)
 
   # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
   # with a valid start, an unknown key is warned about.
