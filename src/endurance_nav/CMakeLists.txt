@@ -48,7 +48,6 @@ add_library(${PROJECT_NAME}_core
   src/depth_fusion.cpp
   src/nav_filter.cpp
   src/odom_filter.cpp
-  src/synthetic_mission.cpp
   src/usbl_aiding.cpp
   src/water_density.cpp
 )
@@ -58,7 +57,6 @@ add_library(${PROJECT_NAME}_ros
   src/ros/params.cpp
   src/ros/replay.cpp
   src/ros/ros_interface.cpp
-  src/ros/synthetic_bag.cpp
 )
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
@@ -70,6 +68,17 @@ add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 add_executable(nav_replay tools/nav_replay.cpp)
 target_link_libraries(nav_replay ${PROJECT_NAME}_ros ${Boost_PROGRAM_OPTIONS_LIBRARY})
+
+# Test and benchmark support, not part of the package's libraries (static, neither exported nor
+# installed; sources and headers under test/support): synthetic missions (truth + sensor error
+# models) for the core's gtests and its Monte-Carlo bench, and their bags for the replay
+# regression, the rostest and the replay bench.
+add_library(${PROJECT_NAME}_synthetic STATIC test/support/synthetic_mission.cpp)
+target_include_directories(${PROJECT_NAME}_synthetic PUBLIC test/support/include)
+target_link_libraries(${PROJECT_NAME}_synthetic ${PROJECT_NAME}_core)
+add_library(${PROJECT_NAME}_synthetic_bag STATIC test/support/synthetic_bag.cpp)
+target_link_libraries(${PROJECT_NAME}_synthetic_bag ${PROJECT_NAME}_synthetic ${PROJECT_NAME}_ros)
+add_dependencies(${PROJECT_NAME}_synthetic_bag ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -90,9 +99,9 @@ if(benchmark_FOUND)
 endif()
 # Core-level Monte-Carlo of the navigation figures (plain executable, prints BENCH lines).
 add_executable(bench_nav_monte_carlo bench/bench_nav_monte_carlo.cpp)
-target_link_libraries(bench_nav_monte_carlo ${PROJECT_NAME}_core)
+target_link_libraries(bench_nav_monte_carlo ${PROJECT_NAME}_synthetic)
 add_executable(bench_nav_replay bench/bench_nav_replay.cpp)
-target_link_libraries(bench_nav_replay ${PROJECT_NAME}_ros)
+target_link_libraries(bench_nav_replay ${PROJECT_NAME}_synthetic_bag)
 add_dependencies(bench_nav_replay ${catkin_EXPORTED_TARGETS})
 install(TARGETS bench_nav_monte_carlo bench_nav_replay
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -108,13 +117,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_water_density.cpp
   )
   if(TARGET ${PROJECT_NAME}_core_test)
-    target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core)
+    target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_synthetic)
   endif()
   # Bag regression through the replay reader (rosbag API, no roscore).
   catkin_add_gtest(${PROJECT_NAME}_replay_test test/test_main.cpp test/test_params.cpp
     test/test_replay.cpp)
   if(TARGET ${PROJECT_NAME}_replay_test)
-    target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_ros)
+    target_link_libraries(${PROJECT_NAME}_replay_test ${PROJECT_NAME}_synthetic_bag)
     target_compile_definitions(${PROJECT_NAME}_replay_test PRIVATE
       TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
       NAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
@@ -124,6 +133,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(nav_filter_nodelet_test test/rostest/nav_filter_nodelet.test
     test/rostest/test_nav_filter_nodelet.cpp)
-  target_link_libraries(nav_filter_nodelet_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(nav_filter_nodelet_test ${PROJECT_NAME}_synthetic_bag ${catkin_LIBRARIES})
   add_dependencies(nav_filter_nodelet_test ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 endif()
