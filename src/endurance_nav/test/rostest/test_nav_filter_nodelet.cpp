@@ -6,10 +6,13 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <nodelet/NodeletLoad.h>
-#include <nodelet/NodeletUnload.h>
+#include <ros/master.h>
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <signal.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <cstdio>
 #include <map>
@@ -21,9 +24,34 @@
 namespace endurance_nav {
 namespace {
 
-constexpr double kPace = 40.0;      // mission seconds per wall second
+// Mission seconds per wall second. The restart is a manager process killed and respawned, which
+// takes wall seconds (the loader notices the dead manager by its bond's heartbeat timeout, 4 s, and
+// is respawned to load the filter again); at this pace that is about a minute of the mission
+// without navigation, on the return leg.
+constexpr double kPace = 10.0;
 constexpr double kOffset = 1000.0;  // [s] header stamps = mission time + offset
-constexpr double kKillAt = 400.0;   // [s] mission time of the nodelet restart (straight leg)
+constexpr double kKillAt = 400.0;   // [s] mission time of the filter's crash (straight leg)
+
+/// The process id of a node, from its own XML-RPC server (the ROS slave API's getPid); -1 when
+/// the master does not know it or it does not answer.
+int nodePid(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue request, response;
+  request[0] = ros::this_node::getName();
+  if (!client.execute("getPid", request, response) || client.isFault() ||
+      response.getType() != XmlRpc::XmlRpcValue::TypeArray || response.size() != 3 ||
+      static_cast<int>(response[0]) != 1) {
+    return -1;
+  }
+  return static_cast<int>(response[2]);
+}
 
 /// Truth position at a header stamp (nearest recorded AHRS step).
 Eigen::Vector3d truthAt(const std::map<double, Eigen::Vector3d>& truth, double stamp) {
@@ -51,6 +79,7 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   bool restarted = false;
   std::set<int> modes;
   int odom_count = 0, accepted = 0, diagnostics = 0;
+  std::vector<diagnostic_msgs::DiagnosticStatus> startup_errors;
   ros::Subscriber odom_sub =
       nh.subscribe<nav_msgs::Odometry>("nav/odom", 1000, [&](const nav_msgs::OdometryConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -72,7 +101,11 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
       "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex);
         for (const auto& s : m->status) {
-          if (s.name.find("filter") != std::string::npos) ++diagnostics;
+          if (s.name.size() > 9 && s.name.compare(s.name.size() - 9, 9, ": startup") == 0) {
+            startup_errors.push_back(s);
+          } else if (s.name.find("filter") != std::string::npos) {
+            ++diagnostics;
+          }
         }
       });
   tf2_ros::Buffer tf_buffer;
@@ -87,6 +120,31 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
   }
   ASSERT_GT(imu_pub.getNumSubscribers(), 0u);
   ros::WallDuration(0.5).sleep();
+
+  // A filter with an invalid parameter does not start: its load fails (the loader process of a
+  // launch file exits non-zero) with an ERROR status on /diagnostics naming the parameter.
+  ros::param::set("/nav_filter_invalid/usbl/gate_chi2", 5000.0);
+  {
+    nodelet::NodeletLoad load;
+    load.request.name = "/nav_filter_invalid";
+    load.request.type = "endurance_nav/NavFilterNodelet";
+    EXPECT_FALSE(ros::service::call("/nav_manager/load_nodelet", load) && load.response.success);
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (ros::WallTime::now() < until) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!startup_errors.empty()) break;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_EQ(startup_errors.size(), 1u);
+    EXPECT_EQ(startup_errors[0].level, diagnostic_msgs::DiagnosticStatus::ERROR);
+    EXPECT_EQ(startup_errors[0].name, "/nav_filter_invalid: startup");
+    EXPECT_NE(startup_errors[0].message.find("~usbl/gate_chi2 = 5000 outside [1, 1000]"),
+              std::string::npos)
+        << startup_errors[0].message;
+  }
 
   SyntheticConfig sc;
   sc.waypoints = {{0.0, 0.0}, {120.0, 0.0}, {120.0, 30.0}, {0.0, 0.0}};
@@ -106,25 +164,30 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
       truth_by_stamp[kOffset + e.imu.stamp] = mission.truth().position;
     }
     if (resume_from < 0.0 && e.delivery >= kKillAt) {
-      // Kill the nav nodelet mid-mission and load it again (seed Mission 16).
+      // The filter's manager process dies mid-mission (seed Mission 16: a software failure):
+      // SIGKILL, no unload and no shutdown checkpoint. roslaunch respawns the manager and the
+      // loader, which loads the filter again; it resumes from its last periodic checkpoint.
       ros::WallDuration(0.2).sleep();
       {
         std::lock_guard<std::mutex> lock(mutex);
         before_restart = last_odom;
       }
-      nodelet::NodeletUnload unload;
-      unload.request.name = "/nav_filter";
-      ASSERT_TRUE(ros::service::call("/manager/unload_nodelet", unload));
-      ASSERT_TRUE(unload.response.success);
-      nodelet::NodeletLoad load;
-      load.request.name = "/nav_filter";
-      load.request.type = "endurance_nav/NavFilterNodelet";
-      ASSERT_TRUE(ros::service::call("/manager/load_nodelet", load));
-      ASSERT_TRUE(load.response.success);
-      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+      const int pid = nodePid("/nav_manager");
+      ASSERT_GT(pid, 0) << "no pid for /nav_manager";
+      ASSERT_EQ(::kill(pid, SIGKILL), 0);
+      const ros::WallTime gone_until = ros::WallTime::now() + ros::WallDuration(10.0);
+      while (imu_pub.getNumSubscribers() > 0 && ros::WallTime::now() < gone_until) {
+        ros::WallDuration(0.02).sleep();
+      }
+      ASSERT_EQ(imu_pub.getNumSubscribers(), 0u) << "the killed filter is still subscribed";
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(60.0);
       while (imu_pub.getNumSubscribers() == 0 && ros::WallTime::now() < until) {
         ros::WallDuration(0.02).sleep();
       }
+      ASSERT_GT(imu_pub.getNumSubscribers(), 0u) << "the filter did not come back";
+      const int respawned = nodePid("/nav_manager");
+      EXPECT_GT(respawned, 0);
+      EXPECT_NE(respawned, pid) << "the manager was not respawned";
       ros::WallDuration(0.3).sleep();
       {
         std::lock_guard<std::mutex> lock(mutex);
