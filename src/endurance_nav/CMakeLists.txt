@@ -49,6 +49,8 @@ add_library(${PROJECT_NAME}_core
   src/nav_filter.cpp
   src/odom_filter.cpp
   src/usbl_aiding.cpp
+  src/usbl_geometry.cpp
+  src/usbl_model.cpp
   src/water_density.cpp
 )
 

@@ -1,20 +1,15 @@
+// USBL aiding, steps 3 and 5 to 7 of docs/usbl_aiding.md: the configuration, the gate, fixes held
+// for the consistency window and decided, bearing sectors, re-acquisition, checkpoints.
 #include "endurance_nav/usbl_aiding.h"
 
 #include <endurance_common/params.h>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <boost/geometry/algorithms/covered_by.hpp>
-#include <boost/geometry/algorithms/distance.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/ring.hpp>
-#include <boost/geometry/geometries/segment.hpp>
-#include <boost/geometry/strategies/strategies.hpp>
 #include <boost/math/distributions/chi_squared.hpp>
+
+#include "usbl_aiding_internal.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,43 +17,12 @@
 namespace endurance_nav {
 
 using endurance_common::checkRange;
+using usbl_detail::mahalanobis2;
+using usbl_detail::symmetricEigen;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-double mahalanobis2(const Eigen::Vector2d& v, const Eigen::Matrix2d& s) {
-  const double det = s.determinant();
-  if (!(det > 0.0)) return std::numeric_limits<double>::infinity();
-  return v.dot(s.inverse() * v);
-}
-
-namespace bg = boost::geometry;
-using Point = bg::model::d2::point_xy<double>;
-// Open (the first vertex is not repeated); the winding does not matter for covered_by.
-using Ring = bg::model::ring<Point, true, false>;
-using Segment = bg::model::segment<Point>;
-
-Point toPoint(const Eigen::Vector2d& v) { return Point(v.x(), v.y()); }
-
-/// Inside or on the boundary of the polygon.
-bool pointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
-  Ring ring;
-  for (const Eigen::Vector2d& v : polygon) ring.push_back(toPoint(v));
-  return bg::covered_by(toPoint(p), ring);
-}
-
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  return bg::distance(toPoint(p), Segment(toPoint(a), toPoint(b)));
-}
-
-/// Eigen-decomposition of a symmetric 2x2 matrix (eigenvalues ascending), closed form.
-Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> symmetricEigen(const Eigen::Matrix2d& m) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
-  eig.computeDirect(0.5 * (m + m.transpose()));
-  return eig;
-}
 
 }  // namespace
 
@@ -80,18 +44,6 @@ const char* verdictName(FixVerdict verdict) {
       return "rejected_invalid";
   }
   return "unknown";
-}
-
-Eigen::Matrix2d clampPsd(const Eigen::Matrix2d& m) {
-  const auto eig = symmetricEigen(m);
-  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0);
-  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
-}
-
-Eigen::Matrix2d capCovariance(const Eigen::Matrix2d& covariance, double max_sigma) {
-  const auto eig = symmetricEigen(covariance);
-  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(0.0).cwiseMin(max_sigma * max_sigma);
-  return eig.eigenvectors() * ev.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 void UsblConfig::validate() const {
@@ -157,35 +109,6 @@ void UsblConfig::validate() const {
   }
 }
 
-FixGeometry computeFixGeometry(const UsblConfig& config, const UsblFix& fix,
-                               const Eigen::Quaterniond& attitude, double vehicle_z,
-                               const Eigen::Vector3d& transponder) {
-  FixGeometry g;
-  if (!fix.relative_position.allFinite() || !std::isfinite(fix.range) ||
-      !std::isfinite(vehicle_z) || !attitude.coeffs().allFinite() || !transponder.allFinite()) {
-    return g;
-  }
-  const double range = fix.range > 0.0 ? fix.range : fix.relative_position.norm();
-  if (range < config.min_range || range > config.max_range) return g;
-  g.range = range;
-  g.sigma = config.sigma_constant + config.sigma_per_range * range;
-  const Eigen::Vector3d d = attitude * (config.mounting * fix.relative_position);
-  const Eigen::Vector3d arm = attitude * config.lever_arm;
-  const double dz = transponder.z() - (vehicle_z + arm.z());
-  // A slant range shorter than the known depth difference (beyond the range noise) is impossible.
-  if (range < std::abs(dz) - 3.0 * g.sigma) return g;
-  // The horizontal part is used as measured, not rescaled to sqrt(r^2 - dz^2) from the slant
-  // range and the known depth difference: a vertical error e enters that length as
-  // ~(dz e + e^2 / 2) / h, biased outwards by e^2 / 2h near the transponder (a metre at the hole
-  // with the waveguide's ~3 m), while an elevation error moves d_xy only by ~|dz| times the angle
-  // error.
-  const Eigen::Vector2d dxy = d.head<2>();
-  g.vehicle_xy = transponder.head<2>() - dxy - arm.head<2>();
-  g.bearing = std::atan2(-dxy.y(), -dxy.x());
-  g.valid = g.vehicle_xy.allFinite();
-  return g;
-}
-
 UsblAiding::UsblAiding(const UsblConfig& config) : config_(config) {
   config_.validate();
   // The scatter of reacquire_count fixes about their mean: chi-square with 2 (n - 1) dof, 99.9 %.
@@ -231,82 +154,9 @@ void UsblAiding::reset(const Eigen::Vector2d& offset, const Eigen::Matrix2d& cov
   recent_rejections_.clear();
 }
 
-Eigen::Vector2d UsblAiding::offsetAt(const State& x, const Eigen::Vector2d& d) {
-  // o = c + (R(-b) / (1 + s) - I) d (section 2), exactly: the heading error is ~2 deg near the
-  // magnetic pole, and its second-order term b^2/2 is 0.06 % of every length, a third of the
-  // DVL's scale error.
-  return x.head<2>() + Eigen::Rotation2Dd(-x(2)) * d / (1.0 + x(3)) - d;
-}
-
-UsblAiding::Jacobian UsblAiding::offsetJacobian(const State& x, const Eigen::Vector2d& d) {
-  // d/db R(-b) v = -J R(-b) v with J v = (-v_y, v_x); d/ds (1 + s)^-1 = -(1 + s)^-2.
-  const Eigen::Vector2d rd = Eigen::Rotation2Dd(-x(2)) * d / (1.0 + x(3));
-  Jacobian h;
-  h.leftCols<2>().setIdentity();
-  h.col(2) = Eigen::Vector2d(rd.y(), -rd.x());
-  h.col(3) = -rd / (1.0 + x(3));
-  return h;
-}
-
-Eigen::Vector2d UsblAiding::predictFix(const State& x, const Eigen::Vector2d& d,
-                                       const Eigen::Vector2d& transponder) {
-  // The fix's vehicle-to-transponder vector as the state predicts it, R(b) (T - p), rotated by the
-  // same heading error as the fix: with A = T - c (T from the track's start), T - p =
-  // A - R(-b) d / (1 + s), and z = T - d - R(b) (T - p) = c + (I - R(b)) A + (1 / (1 + s) - 1) d.
-  // Evaluated at the prediction, not at the fix's own (noisy) vector: a Jacobian taken at the
-  // measurement would carry the fix's noise, metres at long range, as a lever on b.
-  const Eigen::Vector2d a = transponder - x.head<2>();
-  return x.head<2>() + a - Eigen::Rotation2Dd(x(2)) * a + (1.0 / (1.0 + x(3)) - 1.0) * d;
-}
-
-UsblAiding::Jacobian UsblAiding::fixJacobian(const State& x, const Eigen::Vector2d& d,
-                                             const Eigen::Vector2d& transponder) {
-  const Eigen::Rotation2Dd rotate(x(2));
-  const Eigen::Vector2d ra = rotate * (transponder - x.head<2>());
-  Jacobian h;
-  h.leftCols<2>() = rotate.toRotationMatrix();
-  h.col(2) = Eigen::Vector2d(ra.y(), -ra.x());  // -J R(b) A
-  h.col(3) = -d / ((1.0 + x(3)) * (1.0 + x(3)));
-  return h;
-}
-
-UsblAiding::Covariance UsblAiding::propagatedCovariance(const Eigen::Matrix2d& odom_cov_at,
-                                                        double stamp) const {
-  // The DR covariance only grows between two times in the absence of absolute horizontal
-  // measurements, so |difference| is the random-walk increment either way in time.
-  const Eigen::Matrix2d diff = odom_cov_at - ref_odom_covariance_;
-  Covariance p = p_;
-  p.topLeftCorner<2, 2>() += clampPsd(diff.trace() >= 0.0 ? diff : Eigen::Matrix2d(-diff));
-  const double dt = std::abs(stamp - ref_stamp_);
-  p(2, 2) += config_.heading_error_walk * config_.heading_error_walk * dt;
-  p(3, 3) += config_.scale_error_walk * config_.scale_error_walk * dt;
-  return p;
-}
-
-Eigen::Vector2d UsblAiding::offset(const Eigen::Vector2d& odom_xy) const {
-  return offsetAt(x_, odom_xy - odom_origin_);
-}
-
-Eigen::Matrix2d UsblAiding::covariance(const OdomSnapshot& now) const {
-  const Eigen::Vector2d d = now.position.head<2>() - odom_origin_;
-  const Jacobian h = offsetJacobian(x_, d);
-  const Eigen::Matrix2d c = h * propagatedCovariance(now.covariance_xy, now.stamp) * h.transpose();
-  return 0.5 * (c + c.transpose());
-}
-
 std::size_t UsblAiding::pendingCount() const {
   return static_cast<std::size_t>(std::count_if(candidates_.begin(), candidates_.end(),
                                                 [](const Candidate& c) { return !c.decided; }));
-}
-
-bool UsblAiding::inMask(const Eigen::Vector2d& xy) const {
-  for (const auto& zone : config_.no_trust_zones) {
-    if (pointInPolygon(xy, zone.vertices)) return true;
-  }
-  for (const auto& r : config_.reflectors) {
-    if (distanceToSegment(xy, r.a, r.b) < r.clearance) return true;
-  }
-  return false;
 }
 
 int UsblAiding::sectorOf(double bearing, int transponder) const {
@@ -317,39 +167,6 @@ int UsblAiding::sectorOf(double bearing, int transponder) const {
 
 bool UsblAiding::sectorDistrusted(int sector, double stamp) const {
   return stamp < sector_distrust_until_[static_cast<std::size_t>(sector)];
-}
-
-void UsblAiding::fuse(const Candidate& fix) {
-  const Eigen::Matrix2d& r = fix.noise;
-  const Eigen::Matrix2d& odom_cov_at = fix.odom_covariance;
-  const double stamp = fix.report.stamp;
-  // Linearised at the current estimate (extended Kalman filter).
-  const Jacobian h = fixJacobian(x_, fix.d, fix.transponder_xy);
-  Covariance p;
-  Eigen::Matrix2d noise = r;
-  if (stamp >= ref_stamp_) {
-    p = propagatedCovariance(odom_cov_at, stamp);
-    ref_stamp_ = stamp;
-    ref_odom_covariance_ = odom_cov_at;
-  } else {
-    // Out of sequence: c(ref) = c(t_k) + w, so z measures the state at ref with the random-walk
-    // increment in between added to its noise.
-    p = p_;
-    noise += clampPsd(ref_odom_covariance_ - odom_cov_at);
-    const double dt = ref_stamp_ - stamp;
-    noise +=
-        h.col(2) * h.col(2).transpose() * config_.heading_error_walk * config_.heading_error_walk *
-            dt +
-        h.col(3) * h.col(3).transpose() * config_.scale_error_walk * config_.scale_error_walk * dt;
-  }
-  const Eigen::Matrix2d s = h * p * h.transpose() + noise;
-  const Eigen::Matrix<double, 4, 2> gain = p * h.transpose() * s.inverse();
-  x_ += gain * (fix.offset_measurement - predictFix(x_, fix.d, fix.transponder_xy));
-  // Joseph form: stays symmetric positive semi-definite over thousands of fixes.
-  const Covariance a = Covariance::Identity() - gain * h;
-  p_ = a * p * a.transpose() + gain * noise * gain.transpose();
-  p_ = 0.5 * (p_ + p_.transpose()).eval();
-  last_accepted_stamp_ = std::max(last_accepted_stamp_, stamp);
 }
 
 std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot& at_fix,

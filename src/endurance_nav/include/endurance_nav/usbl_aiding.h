@@ -1,71 +1,19 @@
 // USBL aiding: each fix corrects the map -> odom offset, odom stays continuous.
 //
-// Algorithm
-// ---------
-// 1. Geometry. A fix gives the transponder's position p_rel in the transceiver frame (usbl_link)
-//    and the slant range r. With the vehicle attitude R (base_link -> map) and depth z at the fix's
-//    time of validity (from the odom state history), the transceiver-to-transponder vector in map
-//    is d = R (R_bu p_rel). Its vertical component is discarded (the acoustic waveguide between the
-//    ice and the halocline makes it unusable): the horizontal part d_xy is used as measured, and
-//    the known depth difference dz between the transponder (surveyed) and the transceiver only
-//    checks the slant range r (r < |dz| is impossible). sqrt(r^2 - dz^2) is not used for the
-//    length: the vertical error enters it as (dz e + e^2 / 2) / h, biased outwards by
-//    e^2 / 2h near the transponder, while an elevation error moves |d_xy| only by ~|dz| times
-//    the angle error. The vehicle's
-//    map position is then p = T - d_xy - (R r_bu)_xy. The error model is isotropic horizontal
-//    sigma = sigma_constant + sigma_per_range * r (seed: 0.9 m + 0.019 x range).
-// 2. State. The map position of the vehicle is p_map = p_odom + o, and the offset o is not a
-//    plain translation: dead reckoning integrates the DVL velocity rotated by the AHRS heading,
-//    so a constant heading error b and a DVL scale error s rotate and stretch the whole
-//    dead-reckoned track about its start. With d = p_odom - p_odom(start) (horizontal) and
-//    R(a) the rotation by a,
-//        o = c + (R(-b) / (1 + s) - I) d   (~ c - b J d - s d, J the +90 deg rotation),
-//    where c (2-D) is the start offset plus a random walk whose increments are exactly the odom
-//    filter's covariance growth between two times (the white and the unmodelled errors; read from
-//    the state history). The filter state is x = [c, b, s] with priors heading_error_sigma and
-//    scale_error_sigma. Near the start (the hole) d is small, so the errors that grew on the way
-//    out and shrank on the way back do not make the estimate distrust dead reckoning at the end.
-//    A fix is rotated into map by the same biased heading: the vector from the vehicle to the
-//    transponder it gives is D = R(b) (T - p_true) + noise, so with A = T - c (T taken from the
-//    track's odom start) it measures
-//        z = p_fix - p_odom = T - d - D = c + (I - R(b)) A + (1 / (1 + s) - 1) d + noise
-//    (~ c - b J A - s d). The model is kept exact and linearised at the estimate for each update
-//    (an extended Kalman filter): the heading error near the south magnetic pole is degrees, and
-//    the small-angle form misses b^2/2 of every length (0.06 % at 2 deg, 3.8 m at 1 km for 5 deg).
-//    The rotated vector is the predicted one (A), never the fix's own D: D carries the fix's
-//    noise (metres at long range), which as a lever on b would make the heading error look
-//    observable from the noise alone. With the transponder at the start (A small) a heading-up
-//    USBL cannot see a heading error (it is as rotated as dead reckoning), and the estimate stays
-//    rotated about the hole by b while the reported covariance grows with |d| sigma_b, as the
-//    truth does. A second transponder T2 far from the start observes b with the lever |A|. The
-//    scale error is observable from long-range fixes. A fix measures z at its own time of validity
-//    ("displacement compensation": the odom history gives where DR put the vehicle then). A fix
-//    older than the newest fused one is applied with its noise increased by the random walk in
-//    between, which is exact for a random walk; fixes older than the history are rejected.
-// 3. Gate. Innovation nu = z - H x, statistic nu^T (cap(H P H^T) + R)^-1 nu against chi2(2). The
-//    predicted covariance H P H^T used in the gate is capped (largest eigenvalue <=
-//    gate_cap_sigma^2) so a long dead-reckoned stretch cannot open the gate wide enough to admit a
-//    multipath offset; the fusion itself uses the uncapped P.
-// 4. Geometry mask. Fixes taken while the estimated vehicle position lies in a configured
-//    no-trust polygon (shallow margins, glacier face) or within `clearance` of a reflector segment
-//    (the glacier face line) are rejected.
-// 5. Consistency across consecutive fixes. A fix that passes the gate is held (pending) until
-//    `confirm_count` later fixes have arrived or `hold_timeout` has passed. Then the window of
-//    gated fixes around it (up to `window_size`, within `window_time`) is tested: their
-//    information-weighted mean innovation nu_bar (covariance R_bar) against the estimate from
-//    before the window, nu_bar^T (cap(H P_prior H^T) + R_bar)^-1 nu_bar against `bias_chi2`.
-//    White USBL noise averages out in nu_bar; a systematic multipath offset does not,
-//    so a run of fixes that agree with each other but not with dead reckoning is rejected as a
-//    bias even when each fix alone passed the gate. Held fixes are fused at their own time of
-//    validity (step 2), so the delay costs latency, not accuracy.
-// 6. Bearing dependence. Multipath depends on the bearing from the transponder: after
-//    `sector_distrust_count` bias rejections in one bearing sector (of one transponder), fixes
-//    from that sector are
-//    rejected for `sector_memory` seconds.
-// 7. Re-acquisition. If the capped gate has rejected `reacquire_count` consecutive fixes while the
-//    true offset covariance exceeds the cap (the estimate may really have drifted, e.g. after a
-//    long DVL outage), and those fixes, all outside the mask, agree with each other and with the
-//    uncapped covariance, they are fused together.
+// The algorithm, derived step by step, is in src/endurance_nav/docs/usbl_aiding.md;
+// the sections cited here are its. In short:
+// 1. Geometry: the fix's transponder vector, rotated into map with the attitude at its time of
+//    validity, the vertical discarded; sigma = sigma_constant + sigma_per_range * range.
+// 2. State x = [c, b, s] (offset, AHRS heading error, DVL scale error): the map -> odom offset at
+//    the dead-reckoned displacement d is c + (R(-b) / (1 + s) - I) d, and a fix of a transponder
+//    at A from the start measures c + (I - R(b)) A + (1 / (1 + s) - 1) d, kept exact and
+//    linearised at the estimate (EKF); fixes are fused at their own time of validity.
+// 3. Gate: chi2(2) on cap(H P H^T) + R, the predicted covariance capped at gate_cap_sigma.
+// 4. Geometry mask: no-trust polygons and reflector segments (the glacier face).
+// 5. Consistency window: a gated fix is held for confirm_count later fixes; a run that agrees
+//    with itself but not with dead reckoning is rejected as a bias.
+// 6. Bearing-sector distrust after repeated bias rejections.
+// 7. Re-acquisition of a genuine drift beyond the cap, confirmed by consistent fixes.
 #pragma once
 
 #include "endurance_nav/types.h"
