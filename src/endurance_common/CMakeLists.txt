@@ -7,13 +7,15 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS diagnostic_msgs roscpp)
 find_package(yaml-cpp REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
 
-# Header-only: params.h (ROS-free), ros_params.h (its parameter-server adaptor) and
-# yaml_params.h (its YAML-file adaptor; users link yaml-cpp).
+# Header-only: params.h (ROS-free), ros_params.h (its parameter-server adaptor), yaml_params.h
+# (its YAML-file adaptor; users link yaml-cpp) and command_line.h (tools' options; users link
+# Boost.ProgramOptions).
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS diagnostic_msgs roscpp
-  DEPENDS YAML_CPP
+  DEPENDS Boost YAML_CPP
 )
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -22,5 +24,5 @@ if(CATKIN_ENABLE_TESTING)
   include_directories(include)
   # The ROS-free reader alone, no roscore.
   catkin_add_gtest(test_params test/test_params.cpp)
-  target_link_libraries(test_params yaml-cpp)
+  target_link_libraries(test_params yaml-cpp ${Boost_LIBRARIES})
 endif()

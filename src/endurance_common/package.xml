@@ -14,5 +14,7 @@
   <depend>diagnostic_msgs</depend>
   <!-- Only yaml_params.h uses it. -->
   <depend>yaml-cpp</depend>
+  <!-- Only command_line.h uses it (Boost.ProgramOptions). -->
+  <depend>boost</depend>
   <test_depend>rosunit</test_depend>
 </package>

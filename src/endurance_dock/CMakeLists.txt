@@ -66,6 +66,7 @@ target_include_directories(${PROJECT_NAME}_bag_evaluation SYSTEM PRIVATE ${catki
 target_link_libraries(${PROJECT_NAME}_bag_evaluation ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_executable(evaluate_tracker src/tools/evaluate_tracker.cpp)
 target_link_libraries(evaluate_tracker ${PROJECT_NAME}_bag_evaluation Boost::program_options)
+target_include_directories(evaluate_tracker SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 # The Dock action server.
 add_executable(dock_server src/ros/dock_server_node.cpp)

@@ -3,7 +3,7 @@ project(endurance_system_tests)
 
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS endurance_driver endurance_mission endurance_msgs
+find_package(catkin REQUIRED COMPONENTS endurance_common endurance_driver endurance_mission endurance_msgs
   endurance_nav endurance_sim roscpp sensor_msgs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Eigen3 REQUIRED)
@@ -13,7 +13,7 @@ find_package(endurance_dock REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_harness
-  CATKIN_DEPENDS endurance_driver endurance_mission endurance_msgs endurance_nav endurance_sim
+  CATKIN_DEPENDS endurance_common endurance_driver endurance_mission endurance_msgs endurance_nav endurance_sim
     roscpp sensor_msgs
   DEPENDS EIGEN3
 )

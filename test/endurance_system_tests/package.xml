@@ -14,6 +14,7 @@
   <build_depend>endurance_dock</build_depend>
   <exec_depend>endurance_dock</exec_depend>
   <build_depend>libopencv-dev</build_depend>
+  <depend>endurance_common</depend>
   <depend>endurance_driver</depend>
   <depend>endurance_mission</depend>
   <depend>endurance_msgs</depend>

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "endurance_common/command_line.h"
 #include "endurance_common/params.h"
 #include "endurance_common/yaml_params.h"
 
@@ -178,6 +179,27 @@ TEST(YamlParams, MalformedYamlNamesTheFile) {
         << e.what();
   }
   EXPECT_THROW(endurance_common::loadYamlFile(path + ".missing"), ParamError);
+}
+
+TEST(CommandLine, FullNamesTypedValuesNoStrayWords) {
+  namespace po = boost::program_options;
+  int runs = 0;
+  po::options_description options("t");
+  options.add_options()("runs", po::value(&runs), "n")("rate", po::value<double>(), "hz");
+  auto parse = [&](std::vector<std::string> words) {
+    std::vector<char*> argv;
+    static std::string name = "tool";
+    argv.push_back(&name[0]);
+    for (std::string& w : words) argv.push_back(&w[0]);
+    po::variables_map vm;
+    return endurance_common::parseCommandLine(static_cast<int>(argv.size()), argv.data(), options,
+                                              &vm);
+  };
+  EXPECT_EQ(parse({"--runs", "5"}), "");
+  EXPECT_EQ(runs, 5);
+  EXPECT_NE(parse({"--runs", "3x"}).find("--runs"), std::string::npos);  // never atoi's 3
+  EXPECT_NE(parse({"--ru", "3"}), "");                                   // no abbreviations
+  EXPECT_NE(parse({"stray"}), "");
 }
 
 int main(int argc, char** argv) {

@@ -12,6 +12,8 @@ target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
 # Writes N frames of a scripted ascent and their labels (`stamp,u,v`) to a directory.
 add_executable(render_frames tools/render_frames.cpp)
 target_link_libraries(render_frames ${PROJECT_NAME}_camera ${OpenCV_LIBRARIES} Boost::program_options)
+# endurance_common (header-only: command_line.h) from the catkin include path.
+target_include_directories(render_frames SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 install(TARGETS ${PROJECT_NAME}_camera
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 
 #include <boost/program_options.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -25,6 +26,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include "endurance_common/command_line.h"
 
 #include "endurance_sim/camera/upward_camera_renderer.h"
 
@@ -72,19 +74,9 @@ po::options_description optionsOf(Options* o) {
 }
 
 bool parse(int argc, char** argv, Options* o, std::string* error) {
-  try {
-    po::variables_map vm;
-    po::store(
-        po::command_line_parser(argc, argv)
-            .options(optionsOf(o))
-            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-            .run(),
-        vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    *error = e.what();
-    return false;
-  }
+  po::variables_map vm;
+  *error = endurance_common::parseCommandLine(argc, argv, optionsOf(o), &vm);
+  if (!error->empty()) return false;
   if (o->out.empty()) {
     *error = "--out DIR is required";
   } else if (o->ascents < 1 || o->ascents > 1000) {

@@ -29,6 +29,8 @@
 #include <Eigen/Geometry>
 #include <boost/program_options.hpp>
 
+#include "endurance_common/command_line.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -250,17 +252,10 @@ int main(int argc, char** argv) {
       ("seed", po::value(&seed_arg)->value_name("S"), "random seed, >= 0")  //
       ("rate", po::value(&rate)->value_name("HZ"),
        "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)");
-  try {
-    po::variables_map vm;
-    po::store(
-        po::command_line_parser(argc, argv)
-            .options(options)
-            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-            .run(),
-        vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "bench_dock_dynamics: " << e.what() << "\n" << options;
+  po::variables_map vm;
+  const std::string error = endurance_common::parseCommandLine(argc, argv, options, &vm);
+  if (!error.empty()) {
+    std::cerr << "bench_dock_dynamics: " << error << "\n" << options;
     return 2;
   }
   if (runs < 1 || runs > 10000 || !(rate >= 0.0 && rate <= 100.0) || seed_arg < 0 ||

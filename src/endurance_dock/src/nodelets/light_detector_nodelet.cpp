@@ -32,6 +32,7 @@
 #include "endurance_dock/camera_model.h"
 #include "endurance_dock/candidate_extractor.h"
 #include "endurance_dock/light_tracker.h"
+#include "endurance_dock/ros/camera_info.h"
 #include "endurance_dock/ros/markers.h"
 
 namespace endurance_dock {
@@ -152,16 +153,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
         info.width == last_info_.width && info.height == last_info_.height) {
       return;
     }
-    CameraIntrinsics k;
-    k.width = static_cast<int>(info.width);
-    k.height = static_cast<int>(info.height);
-    k.fx = info.K[0];
-    k.fy = info.K[4];
-    k.cx = info.K[2];
-    k.cy = info.K[5];
-    for (std::size_t i = 0; i < info.D.size() && i < k.distortion.size(); ++i) {
-      k.distortion[i] = info.D[i];
-    }
+    const CameraIntrinsics k = intrinsicsFromCameraInfo(info);
     const std::string error = CameraModel::validate(k);
     if (!error.empty()) {
       NODELET_ERROR_THROTTLE(5.0,

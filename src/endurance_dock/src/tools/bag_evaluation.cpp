@@ -12,21 +12,14 @@
 #include <set>
 #include <vector>
 
+#include "endurance_dock/ros/camera_info.h"
+
 namespace endurance_dock {
 
 namespace {
 
 bool cameraFromInfo(const sensor_msgs::CameraInfo& info, CameraModel* cam) {
-  CameraIntrinsics k;
-  k.width = static_cast<int>(info.width);
-  k.height = static_cast<int>(info.height);
-  k.fx = info.K[0];
-  k.fy = info.K[4];
-  k.cx = info.K[2];
-  k.cy = info.K[5];
-  for (std::size_t i = 0; i < info.D.size() && i < k.distortion.size(); ++i) {
-    k.distortion[i] = info.D[i];
-  }
+  const CameraIntrinsics k = intrinsicsFromCameraInfo(info);
   if (!CameraModel::validate(k).empty()) {
     return false;
   }

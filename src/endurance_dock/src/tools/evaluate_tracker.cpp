@@ -3,8 +3,10 @@
 // Prints the seed's Table I for one ascent as text, then as one line of JSON.
 
 #include <boost/program_options.hpp>
+
 #include <iostream>
 #include <string>
+#include "endurance_common/command_line.h"
 
 #include "endurance_dock/bag_evaluation.h"
 
@@ -25,16 +27,9 @@ int main(int argc, char** argv) {
       ("gate-px", po::value(&o.gate_px)->value_name("PX"),
        "misclassification distance [px], (0, 1000]");
   po::variables_map vm;
-  try {
-    po::store(
-        po::command_line_parser(argc, argv)
-            .options(options)
-            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-            .run(),
-        vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "evaluate_tracker: " << e.what() << "\n" << options;
+  const std::string error = endurance_common::parseCommandLine(argc, argv, options, &vm);
+  if (!error.empty()) {
+    std::cerr << "evaluate_tracker: " << error << "\n" << options;
     return 2;
   }
   if (vm.count("help")) {

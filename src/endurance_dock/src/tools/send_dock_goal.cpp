@@ -11,12 +11,14 @@
 #include <ros/ros.h>
 
 #include <boost/program_options.hpp>
+
 #include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
+#include "endurance_common/command_line.h"
 
 namespace po = boost::program_options;
 
@@ -39,17 +41,10 @@ int main(int argc, char** argv) {
       ("server-wait", po::value(&server_wait)->value_name("S"),
        "wait for the action server [s], (0, 3600]");
   // ros::init has taken the remappings out of argv; every remaining word is an option or value.
-  try {
-    po::variables_map vm;
-    po::store(
-        po::command_line_parser(argc, argv)
-            .options(options)
-            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-            .run(),
-        vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::fprintf(stderr, "send_dock_goal: %s\n", e.what());
+  po::variables_map vm;
+  const std::string error = endurance_common::parseCommandLine(argc, argv, options, &vm);
+  if (!error.empty()) {
+    std::fprintf(stderr, "send_dock_goal: %s\n", error.c_str());
     std::cerr << options;
     return 2;
   }

@@ -10,11 +10,13 @@
 #include <ros/network.h>
 #include <ros/ros.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <set>
@@ -146,6 +148,16 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
         << startup_errors[0].message;
   }
 
+  // The filter's own process (nav_filter_node, as the vehicle runs it) with an invalid parameter
+  // exits non-zero instead of spinning with nothing loaded.
+  ros::param::set("/nav_filter_invalid_process/usbl/gate_chi2", 5000.0);
+  {
+    const int status = std::system(
+        "rosrun endurance_nav nav_filter_node __name:=nav_filter_invalid_process > /dev/null 2>&1");
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_NE(WEXITSTATUS(status), 0);
+  }
+
   SyntheticConfig sc;
   sc.waypoints = {{0.0, 0.0}, {120.0, 0.0}, {120.0, 30.0}, {0.0, 0.0}};
   sc.seed = 5;
@@ -164,16 +176,16 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
       truth_by_stamp[kOffset + e.imu.stamp] = mission.truth().position;
     }
     if (resume_from < 0.0 && e.delivery >= kKillAt) {
-      // The filter's manager process dies mid-mission (seed Mission 16: a software failure):
-      // SIGKILL, no unload and no shutdown checkpoint. roslaunch respawns the manager and the
-      // loader, which loads the filter again; it resumes from its last periodic checkpoint.
+      // The filter's process dies mid-mission (seed Mission 16: a software failure): SIGKILL, no
+      // unload and no shutdown checkpoint. roslaunch respawns it; it resumes from its last
+      // periodic checkpoint.
       ros::WallDuration(0.2).sleep();
       {
         std::lock_guard<std::mutex> lock(mutex);
         before_restart = last_odom;
       }
-      const int pid = nodePid("/nav_manager");
-      ASSERT_GT(pid, 0) << "no pid for /nav_manager";
+      const int pid = nodePid("/nav_filter");
+      ASSERT_GT(pid, 0) << "no pid for /nav_filter";
       ASSERT_EQ(::kill(pid, SIGKILL), 0);
       const ros::WallTime gone_until = ros::WallTime::now() + ros::WallDuration(10.0);
       while (imu_pub.getNumSubscribers() > 0 && ros::WallTime::now() < gone_until) {
@@ -185,9 +197,9 @@ TEST(NavFilterNodelet, AidedMissionThroughTopics) {
         ros::WallDuration(0.02).sleep();
       }
       ASSERT_GT(imu_pub.getNumSubscribers(), 0u) << "the filter did not come back";
-      const int respawned = nodePid("/nav_manager");
+      const int respawned = nodePid("/nav_filter");
       EXPECT_GT(respawned, 0);
-      EXPECT_NE(respawned, pid) << "the manager was not respawned";
+      EXPECT_NE(respawned, pid) << "the filter's process was not respawned";
       ros::WallDuration(0.3).sleep();
       {
         std::lock_guard<std::mutex> lock(mutex);
