@@ -46,6 +46,7 @@ add_library(${PROJECT_NAME}_core
   src/profile_binner.cpp
   src/profiler.cpp
   src/s_curve.cpp
+  src/safety_detectors.cpp
   src/spool_kinematics.cpp
 )
 
@@ -97,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_profiler.cpp
     test/test_real_ctd.cpp
     test/test_s_curve.cpp
+    test/test_safety_detectors.cpp
     test/test_spool_kinematics.cpp
   )
   target_link_libraries(test_sonde_core ${PROJECT_NAME}_core)

@@ -4,13 +4,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace endurance_sonde {
 namespace {
+// Control step.
 constexpr double kMaxStep = 0.2;  // [s] a longer gap between spooler states is treated as this
+// A repeated stamp is stepped as this: the tracker needs dt > 0.
+constexpr double kMinStep = 1e-3;          // [s]
 constexpr double kReferenceHistory = 2.0;  // [s] the oldest reading the reference is kept for
+
+// Tolerances on the jerk-limited reference (the cable's own tolerance is arrive_tolerance).
+constexpr double kReferenceStopped = 1e-3;  // [m/s] reference speed below which the brake is done
+// A move has ended when the reference is this close to its target and at rest (the tracker's
+// atRest: speed under 1e-3 m/s) and the cable within arrive_tolerance.
+constexpr double kReferenceAtRest = 1e-3;          // [m]
+constexpr double kArrivedReferenceSpeed = 0.005;   // [m/s] reference slower: arrived at the stop
+constexpr double kArrivedReferenceOffset = 0.005;  // [m] reference this close to the stop: arrived
+// Settling: the stop moved further than this many arrive_tolerance (the estimate improved), so the
+// descent resumes; less is held. Hysteresis against arrive_tolerance itself.
+constexpr double kResettleFactor = 3.0;  // [-]
+// The result message explains a turn-around more than this many arrive_tolerance above the goal.
+constexpr double kTurnNoteFactor = 2.0;  // [-]
+// A picture is due when the payout is at its mark within this (the marks are a sum of
+// image_spacing steps and carry its rounding).
+constexpr double kImagePayoutSlack = 1e-9;  // [m]
+// Stalls while hauling in: the first pauses and retries slowly, this many stop the winch.
+constexpr int kMaxHaulStalls = 2;
+
+// Goal and manual request ranges.
+constexpr double kMinTargetHeight = 0.3;   // [m] the altimeter's near field
+constexpr double kMaxTargetHeight = 20.0;  // [m]
+constexpr double kMinBinSize = 0.01;       // [m]
+constexpr double kMaxBinSize = 5.0;        // [m]
+constexpr double kMaxManualDepth = 1e4;    // [m] a TO_DEPTH request deeper than this is a typo
 
 std::string fieldError(const char* field, double value, const std::string& range) {
   std::ostringstream os;
@@ -133,7 +162,14 @@ Profiler::Profiler(const ProfilerConfig& config)
       kinematics_(config.spool),
       estimator_(config.estimator),
       binner_(std::make_unique<ProfileBinner>(config.default_bin_size)),
-      tracker_(config.limits) {
+      tracker_(config.limits),
+      ice_pick_stable_(config.ice_pick_stable_time),
+      lost_estimate_(config.lost_timeout),
+      stall_(StallConfig{config.max_following_error,
+                         config.overload_factor * config.sonde_wet_weight, config.stall_time}),
+      slack_(SlackConfig{config.slack_fraction * config.sonde_wet_weight, config.slack_time,
+                         config.slack_min_payout}),
+      tension_(config.tension_filter_time) {
   const std::string error = validateProfilerConfig(config_);
   if (!error.empty()) throw std::invalid_argument(error);
 }
@@ -143,8 +179,10 @@ std::string Profiler::validateGoal(const ProfileGoal& goal, ProfileGoal* normali
   const double cable_limit = config_.spool.cable_length - config_.cable_reserve;
   const double v_max = config_.limits.max_velocity;
   if (!std::isfinite(g.target_height) || g.target_height < 0.0 ||
-      (g.target_height != 0.0 && (g.target_height < 0.3 || g.target_height > 20.0)))
-    return fieldError("target_height", g.target_height, rangeText(0.3, 20.0, "m", false));
+      (g.target_height != 0.0 &&
+       (g.target_height < kMinTargetHeight || g.target_height > kMaxTargetHeight)))
+    return fieldError("target_height", g.target_height,
+                      rangeText(kMinTargetHeight, kMaxTargetHeight, "m", false));
   if (!std::isfinite(g.max_payout) || g.max_payout < 0.0 || g.max_payout > cable_limit)
     return fieldError("max_payout", g.max_payout,
                       rangeText(0.0, cable_limit, "m (cable length minus reserve)", true));
@@ -153,8 +191,8 @@ std::string Profiler::validateGoal(const ProfileGoal& goal, ProfileGoal* normali
   if (!std::isfinite(g.ascent_speed) || g.ascent_speed < 0.0 || g.ascent_speed > v_max)
     return fieldError("ascent_speed", g.ascent_speed, rangeText(0.0, v_max, "m/s", true));
   if (!std::isfinite(g.bin_size) || g.bin_size < 0.0 ||
-      (g.bin_size != 0.0 && (g.bin_size < 0.01 || g.bin_size > 5.0)))
-    return fieldError("bin_size", g.bin_size, rangeText(0.01, 5.0, "m", false));
+      (g.bin_size != 0.0 && (g.bin_size < kMinBinSize || g.bin_size > kMaxBinSize)))
+    return fieldError("bin_size", g.bin_size, rangeText(kMinBinSize, kMaxBinSize, "m", false));
   if (g.target_height == 0.0) g.target_height = config_.default_target_height;
   if (g.max_payout == 0.0) g.max_payout = cable_limit;
   if (g.descent_speed == 0.0) g.descent_speed = config_.default_descent_speed;
@@ -190,14 +228,14 @@ bool Profiler::startCast(const ProfileGoal& goal, double stamp, std::string* err
   phase_ = Phase::ICE_PICK_CHECK;
   start_stamp_ = stamp;
   phase_stamp_ = stamp;
-  stable_since_ = -1.0;
-  lost_since_ = -1.0;
-  stall_since_ = -1.0;
-  slack_since_ = -1.0;
+  ice_pick_stable_.reset();
+  lost_estimate_.reset();
+  stall_.reset();
+  slack_.reset();
   retry_at_ = -1.0;
   stall_count_ = 0;
   payout_limited_ = false;
-  tension_init_ = false;
+  tension_.reset();
   tracker_.setLimits(config_.limits);
   resetTracker(spooler_.payout);
   target_payout_ = spooler_.payout;
@@ -219,8 +257,10 @@ bool Profiler::startManual(const ManualRequest& request, double stamp, std::stri
     os << "manual field 'distance' = " << request.distance << " m would put the payout outside [0, "
        << cable_limit << "] m";
   else if (request.mode == ManualRequest::Mode::TO_DEPTH &&
-           (!std::isfinite(request.depth) || request.depth < 0.0 || request.depth > 1e4))
-    os << "manual field 'depth' = " << request.depth << " m outside [0, 10000] m";
+           (!std::isfinite(request.depth) || request.depth < 0.0 ||
+            request.depth > kMaxManualDepth))
+    os << "manual field 'depth' = " << request.depth << " m outside [0, " << kMaxManualDepth
+       << "] m";
   const std::string message = os.str();
   if (!message.empty()) {
     if (error) *error = message;
@@ -244,10 +284,10 @@ bool Profiler::startManual(const ManualRequest& request, double stamp, std::stri
   phase_ = Phase::MANUAL;
   start_stamp_ = stamp;
   phase_stamp_ = stamp;
-  stall_since_ = -1.0;
-  slack_since_ = -1.0;
+  stall_.reset();
+  slack_.reset();
   stall_count_ = 0;
-  tension_init_ = false;
+  tension_.reset();
   resetTracker(spooler_.payout);
   return true;
 }
@@ -295,7 +335,7 @@ void Profiler::beginRetract(Outcome outcome, const std::string& message) {
   pending_message_ = message;
   phase_ = Phase::RETRACTING;
   phase_stamp_ = last_stamp_;
-  stall_since_ = -1.0;
+  stall_.reset();
 }
 
 void Profiler::finish(Outcome outcome, const std::string& message) {
@@ -312,14 +352,14 @@ double Profiler::tensionFromCurrent(double current, double payout) const {
          kinematics_.effectiveRadius(std::max(0.0, payout));
 }
 
-double Profiler::hardPayoutLimit(const HeightEstimate& e, double payout) const {
-  const double cable_limit = std::min(goal_.max_payout > 0.0 ? goal_.max_payout : 1e9,
-                                      config_.spool.cable_length - config_.cable_reserve);
-  if (e.state == EstimatorState::LOST || e.state == EstimatorState::UNINITIALIZED)
-    return std::min(cable_limit, payout);
-  const double bottom_limit =
-      payout + e.height - config_.min_clearance - config_.clearance_sigmas * e.height_sigma;
-  return std::min(cable_limit, bottom_limit);
+double Profiler::payoutLimit(const HeightEstimate& e, double payout) const {
+  PayoutLimitConfig limit;
+  limit.cable_limit =
+      std::min(goal_.max_payout > 0.0 ? goal_.max_payout : std::numeric_limits<double>::infinity(),
+               config_.spool.cable_length - config_.cable_reserve);
+  limit.min_clearance = config_.min_clearance;
+  limit.clearance_sigmas = config_.clearance_sigmas;
+  return hardPayoutLimit(limit, e, payout);
 }
 
 void Profiler::resetTracker(double position, double velocity, double acceleration) {
@@ -378,93 +418,100 @@ SpoolCommandOut Profiler::brake(double dt, const SpoolerInput& spooler) {
 }
 
 bool Profiler::safetyChecks(const SpoolerInput& s, double dt) {
-  const double t = s.stamp;
-  // The winch itself.
-  if (!s.valid || s.fault) {
-    result_.outcome = Outcome::ABORTED_FAULT;
-    result_.message = s.fault ? "spooler reports a fault: winch stopped" : "spooler state invalid";
-    result_.duration = t - start_stamp_;
+  if (!checkSpooler(s)) return false;
+  tension_.update(tensionFromCurrent(s.motor_current, s.payout), dt);
+  checkVehicle(s);
+  if (!checkStall(s)) return false;
+  if (!checkSlack(s)) return false;
+  checkCastTime(s.stamp);
+  return true;
+}
+
+bool Profiler::checkSpooler(const SpoolerInput& s) {
+  const std::string problem = spoolerProblem(s);
+  if (problem.empty()) return true;
+  result_.outcome = Outcome::ABORTED_FAULT;
+  result_.message = problem;
+  result_.duration = s.stamp - start_stamp_;
+  phase_ = Phase::FAULT_HOLD;
+  return false;
+}
+
+void Profiler::checkVehicle(const SpoolerInput& s) {
+  // The vehicle must stay on the ice while the sonde hangs under it; hauling in goes on regardless.
+  const bool exempt = phase_ == Phase::RETRACTING || phase_ == Phase::MANUAL ||
+                      phase_ == Phase::ASCENDING || phase_ == Phase::STOWING;
+  if (exempt || vehicleOnIcePick(vehicle_, s.stamp, config_.vehicle_timeout)) return;
+  beginRetract(Outcome::ABORTED_FAULT, "vehicle left the ice-pick (or its state is stale)");
+  resetTracker(s.payout, tracker_.state().velocity, tracker_.state().acceleration);
+}
+
+bool Profiler::checkStall(const SpoolerInput& s) {
+  // The cable does not follow the reference (as it was when the payout was read), or the drive
+  // says so, or the tension says it is snagged.
+  const double following = std::max(std::fabs(positionError(s)), std::fabs(s.following_error));
+  const StallCause cause = stall_.update(s.stamp, following, tension_.value());
+  if (cause == StallCause::NONE) return true;
+  ++stall_count_;
+  const std::string why = describe(cause);
+  resetTracker(s.payout);
+  const bool hauling = phase_ == Phase::RETRACTING || phase_ == Phase::ASCENDING ||
+                       phase_ == Phase::STOWING || phase_ == Phase::IMAGING;
+  if (!hauling && phase_ != Phase::MANUAL) {
+    beginRetract(Outcome::ABORTED_STALL, "stall on the way down (" + why + "): retracting");
+  } else if (stall_count_ >= kMaxHaulStalls || phase_ == Phase::MANUAL) {
+    result_.outcome = Outcome::ABORTED_STALL;
+    result_.message = "stall while hauling in (" + why + "): winch stopped, sonde out";
+    result_.duration = s.stamp - start_stamp_;
     phase_ = Phase::FAULT_HOLD;
     return false;
-  }
-  const double tension_raw = tensionFromCurrent(s.motor_current, s.payout);
-  if (!tension_init_) {
-    tension_ = tension_raw;
-    tension_init_ = true;
   } else {
-    const double alpha =
-        config_.tension_filter_time > 0.0 ? std::min(1.0, dt / config_.tension_filter_time) : 1.0;
-    tension_ += alpha * (tension_raw - tension_);
-  }
-
-  // The vehicle must stay on the ice while the sonde hangs under it.
-  const bool vehicle_ok =
-      vehicle_.valid && vehicle_.ice_picked && (t - vehicle_.stamp) <= config_.vehicle_timeout;
-  if (!vehicle_ok && phase_ != Phase::RETRACTING && phase_ != Phase::MANUAL &&
-      phase_ != Phase::ASCENDING && phase_ != Phase::STOWING) {
-    beginRetract(Outcome::ABORTED_FAULT, "vehicle left the ice-pick (or its state is stale)");
-    resetTracker(s.payout, tracker_.state().velocity, tracker_.state().acceleration);
-  }
-
-  // Stall: the cable does not follow the reference (as it was when the payout was read), or the
-  // drive says so.
-  const double following = std::max(std::fabs(positionError(s)), std::fabs(s.following_error));
-  const bool overload = tension_ > config_.overload_factor * config_.sonde_wet_weight;
-  if (following > config_.max_following_error || overload) {
-    if (stall_since_ < 0.0) stall_since_ = t;
-  } else {
-    stall_since_ = -1.0;
-  }
-  if (stall_since_ >= 0.0 && t - stall_since_ >= config_.stall_time) {
-    stall_since_ = -1.0;
-    ++stall_count_;
-    const std::string why = overload ? "cable tension above the overload limit"
-                                     : "winch following error above the limit";
-    resetTracker(s.payout);
-    const bool hauling = phase_ == Phase::RETRACTING || phase_ == Phase::ASCENDING ||
-                         phase_ == Phase::STOWING || phase_ == Phase::IMAGING;
-    if (!hauling && phase_ != Phase::MANUAL) {
-      beginRetract(Outcome::ABORTED_STALL, "stall on the way down (" + why + "): retracting");
-    } else if (stall_count_ >= 2 || phase_ == Phase::MANUAL) {
-      result_.outcome = Outcome::ABORTED_STALL;
-      result_.message = "stall while hauling in (" + why + "): winch stopped, sonde out";
-      result_.duration = t - start_stamp_;
-      phase_ = Phase::FAULT_HOLD;
-      return false;
-    } else {
-      // One slow retry after a pause: a snag can free itself when the cable relaxes.
-      if (pending_outcome_ == Outcome::NONE) {
-        pending_outcome_ = Outcome::ABORTED_STALL;
-        pending_message_ = "stall while hauling in (" + why + "), recovered by a slow retry";
-      }
-      retry_at_ = t + config_.stall_retry_delay;
-      phase_ = Phase::RETRACTING;
+    // One slow retry after a pause: a snag can free itself when the cable relaxes.
+    if (pending_outcome_ == Outcome::NONE) {
+      pending_outcome_ = Outcome::ABORTED_STALL;
+      pending_message_ = "stall while hauling in (" + why + "), recovered by a slow retry";
     }
+    retry_at_ = s.stamp + config_.stall_retry_delay;
+    phase_ = Phase::RETRACTING;
   }
+  return true;
+}
 
+bool Profiler::checkSlack(const SpoolerInput& s) {
   // Slack cable while paying out: the sonde rests on something (the bottom) -> come back up.
   const bool paying_out = phase_ == Phase::DESCENDING || phase_ == Phase::SETTLING ||
                           phase_ == Phase::HOLDING ||
                           (phase_ == Phase::MANUAL && tracker_.state().velocity > 0.0);
-  if (paying_out && s.payout > config_.slack_min_payout &&
-      tension_ < config_.slack_fraction * config_.sonde_wet_weight) {
-    if (slack_since_ < 0.0) slack_since_ = t;
-    if (t - slack_since_ >= config_.slack_time) {
-      slack_since_ = -1.0;
-      resetTracker(s.payout);
-      if (phase_ == Phase::MANUAL) {
-        finish(Outcome::ABORTED_STALL, "slack cable during the manual move: stopped");
-        return false;
-      }
-      beginRetract(Outcome::ABORTED_STALL, "slack cable: sonde resting on the bottom? retracting");
-    }
-  } else {
-    slack_since_ = -1.0;
+  if (!slack_.update(s.stamp, paying_out, s.payout, tension_.value())) return true;
+  resetTracker(s.payout);
+  if (phase_ == Phase::MANUAL) {
+    finish(Outcome::ABORTED_STALL, "slack cable during the manual move: stopped");
+    return false;
   }
-
-  if (t - start_stamp_ > config_.max_cast_time && phase_ != Phase::RETRACTING)
-    beginRetract(Outcome::ABORTED_FAULT, "cast time limit exceeded: retracting");
+  beginRetract(Outcome::ABORTED_STALL, "slack cable: sonde resting on the bottom? retracting");
   return true;
+}
+
+void Profiler::checkCastTime(double t) {
+  if (castTimeExceeded(t, start_stamp_, config_.max_cast_time) && phase_ != Phase::RETRACTING)
+    beginRetract(Outcome::ABORTED_FAULT, "cast time limit exceeded: retracting");
+}
+
+void Profiler::enterPhase(Phase phase, double t) {
+  phase_ = phase;
+  phase_stamp_ = t;
+}
+
+bool Profiler::arrivedAt(double target, double payout) const {
+  const MotionState& ref = tracker_.state();
+  return std::fabs(payout - target) <= config_.arrive_tolerance &&
+         std::fabs(ref.velocity) < kArrivedReferenceSpeed &&
+         std::fabs(ref.position - target) < kArrivedReferenceOffset;
+}
+
+bool Profiler::stoppedAt(double target, double payout) const {
+  return tracker_.atRest(kReferenceAtRest, target) &&
+         std::fabs(payout - target) <= config_.arrive_tolerance;
 }
 
 SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
@@ -479,193 +526,242 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
   const HeightEstimate est = estimator_.estimate(t);
 
   if (!active()) return cmd;
-  if (dt <= 0.0) dt = 1e-3;
+  if (dt <= 0.0) dt = kMinStep;
   if (phase_ != Phase::ICE_PICK_CHECK && !safetyChecks(spooler, dt)) return cmd;
 
-  const double cable_limit = config_.spool.cable_length - config_.cable_reserve;
   switch (phase_) {
-    case Phase::ICE_PICK_CHECK: {
-      turn_note_.clear();
-      const bool stable = vehicle_.valid && vehicle_.ice_picked &&
-                          (t - vehicle_.stamp) <= config_.vehicle_timeout &&
-                          std::fabs(vehicle_.depth_rate) <= config_.ice_pick_max_depth_rate;
-      // A winch that is not ready yet keeps the cast waiting (up to ice_pick_timeout).
-      const bool winch_ready = spooler.valid && !spooler.fault;
-      if (stable && winch_ready) {
-        if (stable_since_ < 0.0) stable_since_ = t;
-      } else {
-        stable_since_ = -1.0;
-      }
-      if (stable_since_ >= 0.0 && t - stable_since_ >= config_.ice_pick_stable_time) {
-        phase_ = Phase::DESCENDING;
-        phase_stamp_ = t;
-        resetTracker(spooler.payout);
-        result_.start_depth = est.sonde_depth;
-      } else if (t - start_stamp_ > config_.ice_pick_timeout) {
-        finish(Outcome::ABORTED_FAULT,
-               winch_ready ? "ice-pick not confirmed stable within ice_pick_timeout"
-                           : "spooler not ready (stale or faulted) within ice_pick_timeout");
-      }
-      return cmd;
-    }
+    case Phase::ICE_PICK_CHECK:
+      return stepIcePickCheck(spooler, est);
     case Phase::DESCENDING:
+      return stepDescending(spooler, est, dt);
     case Phase::HOLDING:
-    case Phase::SETTLING: {
-      const bool lost =
-          est.state == EstimatorState::LOST || est.state == EstimatorState::UNINITIALIZED;
-      if (lost) {
-        // Stop the descent; give the estimate lost_timeout to come back.
-        if (lost_since_ < 0.0) lost_since_ = t;
-        phase_ = Phase::HOLDING;
-        if (t - lost_since_ > config_.lost_timeout) {
-          beginRetract(Outcome::ABORTED_CONFIDENCE,
-                       "height estimate lost for longer than lost_timeout: retracting");
-          return brake(dt, spooler);
-        }
-        return brake(dt, spooler);
-      }
-      lost_since_ = -1.0;
-      if (phase_ == Phase::HOLDING) {
-        phase_ = Phase::DESCENDING;
-        phase_stamp_ = t;
-      }
-      const bool locked = est.state == EstimatorState::ALTIMETER_LOCKED;
-      double speed = goal_.descent_speed;
-      if (!locked) speed = std::min(speed, config_.dead_reckoning_speed);
-      // Without lock the stop height grows with the uncertainty so the margin stays honest.
-      const double h_goal = std::max(
-          goal_.target_height, config_.min_clearance + config_.clearance_sigmas * est.height_sigma);
-      double target = spooler.payout + (est.height - h_goal);
-      const double hard_limit = hardPayoutLimit(est, spooler.payout);
-      const double goal_limit = std::min(goal_.max_payout, cable_limit);
-      payout_limited_ = target > goal_limit;
-      target = std::min(target, goal_limit);
-      target = std::max(target, 0.0);
-      if (spooler.payout > hard_limit + config_.arrive_tolerance || target > hard_limit) {
-        // Inside the hard limit: stop now rather than trust the smooth stop.
-        target = std::min(target, hard_limit);
-        if (spooler.payout > hard_limit + config_.arrive_tolerance) {
-          cmd = brake(dt, spooler);
-          if (std::fabs(tracker_.state().velocity) < 1e-3 && phase_ == Phase::DESCENDING) {
-            phase_ = Phase::SETTLING;
-            phase_stamp_ = t;
-          }
-          target_payout_ = tracker_.state().position;
-          return cmd;
-        }
-      }
-      target_payout_ = target;
-      cmd = track(target, speed, dt, spooler);
-      const bool arrived = std::fabs(spooler.payout - target) <= config_.arrive_tolerance &&
-                           std::fabs(tracker_.state().velocity) < 0.005 &&
-                           std::fabs(tracker_.state().position - target) < 0.005;
-      if (phase_ == Phase::DESCENDING && arrived) {
-        phase_ = Phase::SETTLING;
-        phase_stamp_ = t;
-      } else if (phase_ == Phase::SETTLING && !arrived &&
-                 std::fabs(spooler.payout - target) > 3.0 * config_.arrive_tolerance) {
-        phase_ = Phase::DESCENDING;  // the estimate moved: keep going
-        phase_stamp_ = t;
-      }
-      if (phase_ == Phase::SETTLING && t - phase_stamp_ >= config_.settle_time) {
-        result_.final_height = est.height;
-        result_.final_height_sigma = est.height_sigma;
-        result_.final_estimator_state = est.state;
-        turn_payout_ = spooler.payout;
-        turn_note_.clear();
-        if (est.height > goal_.target_height + 2.0 * config_.arrive_tolerance) {
-          std::ostringstream os;
-          os.precision(3);
-          os << "; turned at " << est.height << " m above the bottom instead of "
-             << goal_.target_height << " m: height estimate " << toString(est.state)
-             << " with sigma " << est.height_sigma << " m kept the safety margin";
-          turn_note_ = os.str();
-        }
-        if (payout_limited_) {
-          pending_outcome_ = Outcome::ABORTED_PAYOUT_LIMIT;
-          pending_message_ = "max_payout reached before the target height";
-        }
-        if (goal_.bottom_images && !payout_limited_ && config_.imaging_rise > 0.0) {
-          phase_ = Phase::IMAGING;
-          next_image_payout_ = turn_payout_;
-        } else {
-          phase_ = Phase::ASCENDING;
-        }
-        phase_stamp_ = t;
-      }
-      return cmd;
-    }
-    case Phase::IMAGING: {
-      const double target = std::max(0.0, turn_payout_ - config_.imaging_rise);
-      target_payout_ = target;
-      cmd = track(target, config_.imaging_speed, dt, spooler);
-      cmd.led_on = true;
-      if (t - phase_stamp_ >= config_.led_warmup && spooler.payout <= next_image_payout_ + 1e-9) {
-        cmd.capture_image = true;
-        ++result_.images_taken;
-        next_image_payout_ -= config_.image_spacing;
-      }
-      if (tracker_.atRest(1e-3, target) &&
-          std::fabs(spooler.payout - target) <= config_.arrive_tolerance) {
-        phase_ = Phase::ASCENDING;
-        phase_stamp_ = t;
-      }
-      return cmd;
-    }
+      return stepHolding(spooler, est, dt);
+    case Phase::SETTLING:
+      return stepSettling(spooler, est, dt);
+    case Phase::IMAGING:
+      return stepImaging(spooler, dt);
     case Phase::ASCENDING:
+      return stepAscending(spooler, dt);
     case Phase::STOWING:
-    case Phase::RETRACTING: {
-      if (retry_at_ >= 0.0 && t < retry_at_) return brake(dt, spooler);
-      const bool retrying = retry_at_ >= 0.0;
-      double speed = phase_ == Phase::RETRACTING && pending_outcome_ == Outcome::PREEMPTED
-                         ? std::max(goal_.ascent_speed, config_.stow_speed)
-                         : goal_.ascent_speed;
-      if (speed <= 0.0) speed = config_.default_ascent_speed;
-      if (retrying) speed = config_.stow_speed;
-      if (spooler.payout < config_.stow_slow_zone) {
-        speed = std::min(speed, config_.stow_speed);
-        if (phase_ == Phase::ASCENDING) phase_ = Phase::STOWING;
-      }
-      target_payout_ = 0.0;
-      cmd = track(0.0, speed, dt, spooler);
-      if (spooler.payout <= config_.stow_tolerance && tracker_.atRest(1e-3, 0.0)) {
-        const Outcome outcome =
-            pending_outcome_ == Outcome::NONE ? Outcome::SUCCEEDED : pending_outcome_;
-        finish(outcome, (pending_outcome_ == Outcome::NONE ? "cast complete, sonde stowed"
-                                                           : pending_message_ + "; sonde stowed") +
-                            turn_note_);
-        return SpoolCommandOut();
-      }
-      return cmd;
-    }
-    case Phase::MANUAL: {
-      double target = manual_target_;
-      if (manual_to_depth_ && est.state != EstimatorState::UNINITIALIZED)
-        target = spooler.payout + (manual_depth_ - est.sonde_depth);
-      target = std::clamp(target, 0.0, cable_limit);
-      const double hard_limit = hardPayoutLimit(est, spooler.payout);
-      const bool limited = target > hard_limit;
-      if (limited)
-        target = std::max(std::min(target, hard_limit), std::min(spooler.payout, target));
-      target_payout_ = target;
-      double speed = manual_speed_;
-      if (est.state != EstimatorState::ALTIMETER_LOCKED && target > spooler.payout)
-        speed = std::min(speed, config_.dead_reckoning_speed);
-      if (target < config_.stow_slow_zone && spooler.payout < config_.stow_slow_zone)
-        speed = std::min(speed, config_.stow_speed);
-      cmd = track(target, speed, dt, spooler);
-      if (tracker_.atRest(1e-3, target) &&
-          std::fabs(spooler.payout - target) <= config_.arrive_tolerance) {
-        finish(limited ? Outcome::ABORTED_PAYOUT_LIMIT : Outcome::SUCCEEDED,
-               limited ? "manual move stopped at the hard payout limit above the bottom"
-                       : "manual move complete");
-        return SpoolCommandOut();
-      }
-      return cmd;
-    }
-    default:
-      return cmd;
+      return stepStowing(spooler, dt);
+    case Phase::RETRACTING:
+      return stepRetracting(spooler, dt);
+    case Phase::MANUAL:
+      return stepManual(spooler, est, dt);
+    case Phase::IDLE:
+    case Phase::FAULT_HOLD:
+    case Phase::DONE:
+      break;
   }
+  return cmd;
+}
+
+SpoolCommandOut Profiler::stepIcePickCheck(const SpoolerInput& s, const HeightEstimate& est) {
+  const double t = s.stamp;
+  turn_note_.clear();
+  const bool stable = vehicleOnIcePick(vehicle_, t, config_.vehicle_timeout) &&
+                      std::fabs(vehicle_.depth_rate) <= config_.ice_pick_max_depth_rate;
+  // A winch that is not ready yet keeps the cast waiting (up to ice_pick_timeout).
+  const bool winch_ready = s.valid && !s.fault;
+  if (ice_pick_stable_.update(t, stable && winch_ready)) {
+    enterPhase(Phase::DESCENDING, t);
+    resetTracker(s.payout);
+    result_.start_depth = est.sonde_depth;
+  } else if (t - start_stamp_ > config_.ice_pick_timeout) {
+    finish(Outcome::ABORTED_FAULT,
+           winch_ready ? "ice-pick not confirmed stable within ice_pick_timeout"
+                       : "spooler not ready (stale or faulted) within ice_pick_timeout");
+  }
+  return SpoolCommandOut();
+}
+
+bool Profiler::holdWhileLost(const SpoolerInput& s, const HeightEstimate& est, double dt,
+                             SpoolCommandOut* cmd) {
+  const EstimateStatus status = lost_estimate_.update(s.stamp, est.state);
+  if (status == EstimateStatus::USABLE) return false;
+  // Stop the descent; give the estimate lost_timeout to come back.
+  phase_ = Phase::HOLDING;
+  if (status == EstimateStatus::LOST_TOO_LONG)
+    beginRetract(Outcome::ABORTED_CONFIDENCE,
+                 "height estimate lost for longer than lost_timeout: retracting");
+  *cmd = brake(dt, s);
+  return true;
+}
+
+Profiler::Approach Profiler::approachBottom(const SpoolerInput& s, const HeightEstimate& est,
+                                            double dt) {
+  Approach a;
+  const bool locked = est.state == EstimatorState::ALTIMETER_LOCKED;
+  double speed = goal_.descent_speed;
+  if (!locked) speed = std::min(speed, config_.dead_reckoning_speed);
+  // Without lock the stop height grows with the uncertainty so the margin stays honest.
+  const double h_goal = std::max(
+      goal_.target_height, config_.min_clearance + config_.clearance_sigmas * est.height_sigma);
+  double target = s.payout + (est.height - h_goal);
+  const double hard_limit = payoutLimit(est, s.payout);
+  const double cable_limit = config_.spool.cable_length - config_.cable_reserve;
+  const double goal_limit = std::min(goal_.max_payout, cable_limit);
+  payout_limited_ = target > goal_limit;
+  target = std::min(target, goal_limit);
+  target = std::max(target, 0.0);
+  if (s.payout > hard_limit + config_.arrive_tolerance) {
+    // Inside the hard limit: stop now rather than trust the smooth stop.
+    a.cmd = brake(dt, s);
+    a.braking = true;
+    a.target = std::min(target, hard_limit);
+    target_payout_ = tracker_.state().position;
+    return a;
+  }
+  a.target = std::min(target, hard_limit);
+  target_payout_ = a.target;
+  a.cmd = track(a.target, speed, dt, s);
+  return a;
+}
+
+SpoolCommandOut Profiler::stepDescending(const SpoolerInput& s, const HeightEstimate& est,
+                                         double dt) {
+  SpoolCommandOut cmd;
+  if (holdWhileLost(s, est, dt, &cmd)) return cmd;
+  const Approach a = approachBottom(s, est, dt);
+  if (a.braking) {
+    if (std::fabs(tracker_.state().velocity) < kReferenceStopped)
+      enterPhase(Phase::SETTLING, s.stamp);
+    return a.cmd;
+  }
+  if (!arrivedAt(a.target, s.payout)) return a.cmd;
+  enterPhase(Phase::SETTLING, s.stamp);
+  if (s.stamp - phase_stamp_ >= config_.settle_time) turnAround(s, est);
+  return a.cmd;
+}
+
+SpoolCommandOut Profiler::stepHolding(const SpoolerInput& s, const HeightEstimate& est, double dt) {
+  SpoolCommandOut cmd;
+  if (holdWhileLost(s, est, dt, &cmd)) return cmd;
+  enterPhase(Phase::DESCENDING, s.stamp);  // the estimate is back
+  return stepDescending(s, est, dt);
+}
+
+SpoolCommandOut Profiler::stepSettling(const SpoolerInput& s, const HeightEstimate& est,
+                                       double dt) {
+  SpoolCommandOut cmd;
+  if (holdWhileLost(s, est, dt, &cmd)) return cmd;
+  const Approach a = approachBottom(s, est, dt);
+  if (a.braking) return a.cmd;
+  if (!arrivedAt(a.target, s.payout) &&
+      std::fabs(s.payout - a.target) > kResettleFactor * config_.arrive_tolerance) {
+    enterPhase(Phase::DESCENDING, s.stamp);  // the estimate moved: keep going
+    return a.cmd;
+  }
+  if (s.stamp - phase_stamp_ >= config_.settle_time) turnAround(s, est);
+  return a.cmd;
+}
+
+void Profiler::turnAround(const SpoolerInput& s, const HeightEstimate& est) {
+  result_.final_height = est.height;
+  result_.final_height_sigma = est.height_sigma;
+  result_.final_estimator_state = est.state;
+  turn_payout_ = s.payout;
+  turn_note_.clear();
+  if (est.height > goal_.target_height + kTurnNoteFactor * config_.arrive_tolerance) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "; turned at " << est.height << " m above the bottom instead of " << goal_.target_height
+       << " m: height estimate " << toString(est.state) << " with sigma " << est.height_sigma
+       << " m kept the safety margin";
+    turn_note_ = os.str();
+  }
+  if (payout_limited_) {
+    pending_outcome_ = Outcome::ABORTED_PAYOUT_LIMIT;
+    pending_message_ = "max_payout reached before the target height";
+  }
+  if (goal_.bottom_images && !payout_limited_ && config_.imaging_rise > 0.0) {
+    phase_ = Phase::IMAGING;
+    next_image_payout_ = turn_payout_;
+  } else {
+    phase_ = Phase::ASCENDING;
+  }
+  phase_stamp_ = s.stamp;
+}
+
+SpoolCommandOut Profiler::stepImaging(const SpoolerInput& s, double dt) {
+  const double t = s.stamp;
+  const double target = std::max(0.0, turn_payout_ - config_.imaging_rise);
+  target_payout_ = target;
+  SpoolCommandOut cmd = track(target, config_.imaging_speed, dt, s);
+  cmd.led_on = true;
+  if (t - phase_stamp_ >= config_.led_warmup &&
+      s.payout <= next_image_payout_ + kImagePayoutSlack) {
+    cmd.capture_image = true;
+    ++result_.images_taken;
+    next_image_payout_ -= config_.image_spacing;
+  }
+  if (stoppedAt(target, s.payout)) enterPhase(Phase::ASCENDING, t);
+  return cmd;
+}
+
+SpoolCommandOut Profiler::stepAscending(const SpoolerInput& s, double dt) {
+  // The last stow_slow_zone is hauled in slowly (haulIn), as the phase STOWING.
+  if (s.payout < config_.stow_slow_zone) phase_ = Phase::STOWING;
+  return haulIn(s, dt, castAscentSpeed(goal_.ascent_speed));
+}
+
+SpoolCommandOut Profiler::stepStowing(const SpoolerInput& s, double dt) {
+  return haulIn(s, dt, castAscentSpeed(goal_.ascent_speed));
+}
+
+SpoolCommandOut Profiler::stepRetracting(const SpoolerInput& s, double dt) {
+  // After a stall while hauling in: pause until retry_at_, then the slow retry.
+  if (retry_at_ >= 0.0 && s.stamp < retry_at_) return brake(dt, s);
+  if (retry_at_ >= 0.0) return haulIn(s, dt, config_.stow_speed);
+  // A preempted cast comes up at least at the stow speed.
+  return haulIn(s, dt,
+                castAscentSpeed(pending_outcome_ == Outcome::PREEMPTED
+                                    ? std::max(goal_.ascent_speed, config_.stow_speed)
+                                    : goal_.ascent_speed));
+}
+
+double Profiler::castAscentSpeed(double speed) const {
+  return speed > 0.0 ? speed : config_.default_ascent_speed;
+}
+
+SpoolCommandOut Profiler::haulIn(const SpoolerInput& s, double dt, double speed) {
+  if (s.payout < config_.stow_slow_zone) speed = std::min(speed, config_.stow_speed);
+  target_payout_ = 0.0;
+  const SpoolCommandOut cmd = track(0.0, speed, dt, s);
+  if (s.payout <= config_.stow_tolerance && tracker_.atRest(kReferenceAtRest, 0.0)) {
+    const bool clean = pending_outcome_ == Outcome::NONE;
+    finish(
+        clean ? Outcome::SUCCEEDED : pending_outcome_,
+        (clean ? "cast complete, sonde stowed" : pending_message_ + "; sonde stowed") + turn_note_);
+    return SpoolCommandOut();
+  }
+  return cmd;
+}
+
+SpoolCommandOut Profiler::stepManual(const SpoolerInput& s, const HeightEstimate& est, double dt) {
+  const double cable_limit = config_.spool.cable_length - config_.cable_reserve;
+  double target = manual_target_;
+  if (manual_to_depth_ && est.state != EstimatorState::UNINITIALIZED)
+    target = s.payout + (manual_depth_ - est.sonde_depth);
+  target = std::clamp(target, 0.0, cable_limit);
+  const double hard_limit = payoutLimit(est, s.payout);
+  const bool limited = target > hard_limit;
+  // At the limit: no further down, but a move that is already beyond it may still come up.
+  if (limited) target = std::max(std::min(target, hard_limit), std::min(s.payout, target));
+  target_payout_ = target;
+  double speed = manual_speed_;
+  if (est.state != EstimatorState::ALTIMETER_LOCKED && target > s.payout)
+    speed = std::min(speed, config_.dead_reckoning_speed);
+  if (target < config_.stow_slow_zone && s.payout < config_.stow_slow_zone)
+    speed = std::min(speed, config_.stow_speed);
+  const SpoolCommandOut cmd = track(target, speed, dt, s);
+  if (stoppedAt(target, s.payout)) {
+    finish(limited ? Outcome::ABORTED_PAYOUT_LIMIT : Outcome::SUCCEEDED,
+           limited ? "manual move stopped at the hard payout limit above the bottom"
+                   : "manual move complete");
+    return SpoolCommandOut();
+  }
+  return cmd;
 }
 
 ProfilerFeedback Profiler::feedback() const {
@@ -675,7 +771,7 @@ ProfilerFeedback Profiler::feedback() const {
   f.payout = spooler_.payout;
   f.reference_payout = tracker_.state().position;
   f.target_payout = target_payout_;
-  f.tension = tension_;
+  f.tension = tension_.value();
   f.samples = binner_->samples().size();
   return f;
 }

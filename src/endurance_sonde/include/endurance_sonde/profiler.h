@@ -20,6 +20,7 @@
 #include "endurance_sonde/height_estimator.h"
 #include "endurance_sonde/profile_binner.h"
 #include "endurance_sonde/s_curve.h"
+#include "endurance_sonde/safety_detectors.h"
 #include "endurance_sonde/spool_kinematics.h"
 
 namespace endurance_sonde {
@@ -201,12 +202,51 @@ class Profiler {
   const HeightEstimator& estimator() const { return estimator_; }
 
  private:
+  // The command of the approach to the bottom (DESCENDING, HOLDING, SETTLING).
+  struct Approach {
+    SpoolCommandOut cmd;
+    double target = 0.0;   // [m] payout where the approach stops
+    bool braking = false;  // beyond the hard payout limit: braking
+  };
+
   void beginRetract(Outcome outcome, const std::string& message);
   void finish(Outcome outcome, const std::string& message);
+  void enterPhase(Phase phase, double t);
+
+  // One method per phase; step() dispatches.
+  SpoolCommandOut stepIcePickCheck(const SpoolerInput& spooler, const HeightEstimate& est);
+  SpoolCommandOut stepDescending(const SpoolerInput& spooler, const HeightEstimate& est, double dt);
+  SpoolCommandOut stepHolding(const SpoolerInput& spooler, const HeightEstimate& est, double dt);
+  SpoolCommandOut stepSettling(const SpoolerInput& spooler, const HeightEstimate& est, double dt);
+  SpoolCommandOut stepImaging(const SpoolerInput& spooler, double dt);
+  SpoolCommandOut stepAscending(const SpoolerInput& spooler, double dt);
+  SpoolCommandOut stepStowing(const SpoolerInput& spooler, double dt);
+  SpoolCommandOut stepRetracting(const SpoolerInput& spooler, double dt);
+  SpoolCommandOut stepManual(const SpoolerInput& spooler, const HeightEstimate& est, double dt);
+
+  // Shared by the phases.
+  // True (and the braking command in *cmd) while the estimate is lost: HOLDING, or retracting
+  // once it has been lost for lost_timeout.
+  bool holdWhileLost(const SpoolerInput& spooler, const HeightEstimate& est, double dt,
+                     SpoolCommandOut* cmd);
+  Approach approachBottom(const SpoolerInput& spooler, const HeightEstimate& est, double dt);
+  void turnAround(const SpoolerInput& spooler, const HeightEstimate& est);
+  SpoolCommandOut haulIn(const SpoolerInput& spooler, double dt, double speed);
+  double castAscentSpeed(double speed) const;          // the speed, or the default when it is <= 0
+  bool arrivedAt(double target, double payout) const;  // cable and reference at the stop
+  bool stoppedAt(double target, double payout) const;  // a move to target has ended
+
+  // Safety checks of every moving phase, in this order; false: stopped (FAULT_HOLD or done).
   bool safetyChecks(const SpoolerInput& spooler, double dt);
+  bool checkSpooler(const SpoolerInput& spooler);
+  void checkVehicle(const SpoolerInput& spooler);
+  bool checkStall(const SpoolerInput& spooler);
+  bool checkSlack(const SpoolerInput& spooler);
+  void checkCastTime(double t);
+
   SpoolCommandOut track(double target, double speed, double dt, const SpoolerInput& spooler);
   SpoolCommandOut brake(double dt, const SpoolerInput& spooler);
-  double hardPayoutLimit(const HeightEstimate& estimate, double payout) const;
+  double payoutLimit(const HeightEstimate& estimate, double payout) const;
   double tensionFromCurrent(double current, double payout) const;
   void resetTracker(double position, double velocity = 0.0, double acceleration = 0.0);
   void recordReference();
@@ -233,15 +273,14 @@ class Profiler {
   double last_stamp_ = 0.0;
   bool have_stamp_ = false;
   double start_stamp_ = 0.0;
-  double phase_stamp_ = 0.0;  // when the current phase began
-  double stable_since_ = -1.0;
-  double lost_since_ = -1.0;
-  double stall_since_ = -1.0;
-  double slack_since_ = -1.0;
-  double retry_at_ = -1.0;
+  double phase_stamp_ = 0.0;     // when the current phase began
+  Persistence ice_pick_stable_;  // ice-picked, still and the winch ready for ice_pick_stable_time
+  LostEstimateDetector lost_estimate_;
+  StallDetector stall_;
+  SlackDetector slack_;
+  TensionFilter tension_;
+  double retry_at_ = -1.0;  // [s] the slow retry after a stall while hauling in; < 0: none
   int stall_count_ = 0;
-  double tension_ = 0.0;
-  bool tension_init_ = false;
   double target_payout_ = 0.0;
   double turn_payout_ = 0.0;
   double next_image_payout_ = 0.0;
