@@ -40,9 +40,11 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: spool kinematics, S-curves, height estimator, binning, profiler state machine.
+# ROS-free core: spool kinematics, S-curves, height estimator, binning, profiler state machine and
+# its safety detectors, the ice-pick decision.
 add_library(${PROJECT_NAME}_core
   src/height_estimator.cpp
+  src/ice_pick_detector.cpp
   src/profile_binner.cpp
   src/profiler.cpp
   src/s_curve.cpp
@@ -59,8 +61,13 @@ add_library(${PROJECT_NAME}_cast_sim
 )
 target_link_libraries(${PROJECT_NAME}_cast_sim ${PROJECT_NAME}_core)
 
-# Thin ROS wrapper (action server, manual service, tf, markers) as a nodelet and as a node.
-add_library(${PROJECT_NAME}_ros src/profiler_ros.cpp)
+# Thin ROS wrapper (action server, manual service; parameters; tf and markers) as a nodelet and as a
+# node.
+add_library(${PROJECT_NAME}_ros
+  src/profiler_markers.cpp
+  src/profiler_params.cpp
+  src/profiler_ros.cpp
+)
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
@@ -93,6 +100,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sonde_core
     test/test_height_estimator.cpp
+    test/test_ice_pick_detector.cpp
     test/test_main.cpp
     test/test_profile_binner.cpp
     test/test_profiler.cpp

@@ -4,7 +4,6 @@
 
 #include <endurance_msgs/BinnedProfile.h>
 #include <endurance_msgs/SpoolerCommand.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -58,6 +57,7 @@ ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
   ProfilerConfig config;
   loadParameters(params, &config);  // throws naming the parameter and its range
   profiler_ = std::make_unique<Profiler>(config);
+  ice_pick_ = IcePickDetector(ice_pick_config_);
   endurance_common::warnUnread(params, name_);
   publishFixedFrames();
   command_pub_ = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 10);
@@ -99,103 +99,6 @@ ProfilerRos::~ProfilerRos() {
     std::lock_guard<std::mutex> lock(mutex_);
     publishSafeStop(ros::Time::now());
   }
-}
-
-void ProfilerRos::loadParameters(endurance_common::ParamReader& params, ProfilerConfig* c) {
-  using endurance_common::Range;
-  spooler_frame_ = params.frame("spooler_frame", spooler_frame_);
-  sonde_frame_ = params.frame("sonde_frame", sonde_frame_);
-  altimeter_frame_ = params.frame("altimeter_frame", altimeter_frame_);
-  camera_frame_ = params.frame("camera_frame", camera_frame_);
-  map_frame_ = params.frame("map_frame", map_frame_);
-  control_rate_ = params.number("control_rate", control_rate_, 1.0, 200.0, "Hz");
-  spooler_timeout_ = params.number("spooler_timeout", spooler_timeout_, 0.05, 10.0, "s");
-  odom_timeout_ = params.number("odom_timeout", odom_timeout_, 0.05, 60.0, "s");
-  ice_pick_max_vertical_speed_ =
-      params.number("ice_pick_max_vertical_speed", ice_pick_max_vertical_speed_, 1e-3, 1.0, "m/s");
-  ice_pick_max_horizontal_speed_ = params.number("ice_pick_max_horizontal_speed",
-                                                 ice_pick_max_horizontal_speed_, 1e-3, 1.0, "m/s");
-  dvl_depth_offset_ = params.number("dvl_depth_offset", dvl_depth_offset_, -5.0, 5.0, "m");
-  dvl_timeout_ = params.number("dvl_timeout", dvl_timeout_, 0.1, 600.0, "s");
-  prior_sigma_ = params.number("prior_sigma", prior_sigma_, 0.01, 10.0, "m");
-  known_bottom_depth_ = params.number("known_bottom_depth", known_bottom_depth_, -1.0, 2000.0, "m");
-  known_bottom_sigma_ = params.number("known_bottom_sigma", known_bottom_sigma_, 0.01, 10.0, "m");
-  manual_timeout_ = params.number("manual_timeout", manual_timeout_, 1.0, 3600.0, "s");
-  // Spool, limits, profiler and estimator parameters carry the names of the config fields; their
-  // ranges are the core's (validateProfilerConfig), so the message names the parameter to fix.
-  auto d = [&](const char* name, double* value) {
-    *value = params.number(name, *value, Range::any());
-  };
-  d("drum_radius", &c->spool.drum_radius);
-  d("cable_diameter", &c->spool.cable_diameter);
-  c->spool.layer_pitch = c->spool.cable_diameter;
-  d("layer_pitch", &c->spool.layer_pitch);
-  d("drum_width", &c->spool.drum_width);
-  d("cable_length", &c->spool.cable_length);
-  d("counts_per_rev", &c->spool.counts_per_rev);
-  d("gear_ratio", &c->spool.gear_ratio);
-  d("max_velocity", &c->limits.max_velocity);
-  d("max_acceleration", &c->limits.max_acceleration);
-  d("max_jerk", &c->limits.max_jerk);
-  d("max_motor_count_rate", &c->max_motor_count_rate);
-  d("spooler_depth_offset", &c->spooler_depth_offset);
-  d("default_target_height", &c->default_target_height);
-  d("default_descent_speed", &c->default_descent_speed);
-  d("default_ascent_speed", &c->default_ascent_speed);
-  d("default_bin_size", &c->default_bin_size);
-  d("cable_reserve", &c->cable_reserve);
-  d("min_clearance", &c->min_clearance);
-  d("clearance_sigmas", &c->clearance_sigmas);
-  d("dead_reckoning_speed", &c->dead_reckoning_speed);
-  d("lost_timeout", &c->lost_timeout);
-  d("ice_pick_stable_time", &c->ice_pick_stable_time);
-  d("ice_pick_timeout", &c->ice_pick_timeout);
-  d("arrive_tolerance", &c->arrive_tolerance);
-  d("settle_time", &c->settle_time);
-  d("imaging_rise", &c->imaging_rise);
-  d("imaging_speed", &c->imaging_speed);
-  d("image_spacing", &c->image_spacing);
-  d("led_warmup", &c->led_warmup);
-  d("stow_slow_zone", &c->stow_slow_zone);
-  d("stow_speed", &c->stow_speed);
-  d("max_following_error", &c->max_following_error);
-  d("stall_time", &c->stall_time);
-  d("motor_torque_constant", &c->motor_torque_constant);
-  d("current_sign", &c->current_sign);
-  d("sonde_wet_weight", &c->sonde_wet_weight);
-  d("slack_fraction", &c->slack_fraction);
-  d("overload_factor", &c->overload_factor);
-  d("max_cast_time", &c->max_cast_time);
-  d("altimeter_offset", &c->estimator.altimeter_offset);
-  d("altimeter_min_range", &c->estimator.altimeter_min_range);
-  d("altimeter_max_range", &c->estimator.altimeter_max_range);
-  d("pressure_sigma", &c->estimator.pressure_sigma);
-  d("altimeter_sigma", &c->estimator.altimeter_sigma);
-  d("lock_timeout", &c->estimator.lock_timeout);
-  d("max_height_sigma", &c->estimator.max_height_sigma);
-  c->ice_pick_max_depth_rate = ice_pick_max_vertical_speed_;
-  c->vehicle_timeout = odom_timeout_;
-  const std::string error = validateProfilerConfig(*c);
-  if (!error.empty()) throw std::invalid_argument("invalid parameter: " + error);
-}
-
-void ProfilerRos::publishFixedFrames() {
-  // The altimeter face, looking down (x axis down, as sensor_msgs/Range expects its beam), and
-  // the bottom camera beside it (optical axis z down, image x forward): fixed on the sonde, so
-  // published once as static transforms.
-  geometry_msgs::TransformStamped alt;
-  alt.header.stamp = ros::Time::now();
-  alt.header.frame_id = sonde_frame_;
-  alt.child_frame_id = altimeter_frame_;
-  alt.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
-  alt.transform.rotation.y = std::sqrt(0.5);  // +90 deg about y: x -> -z
-  alt.transform.rotation.w = std::sqrt(0.5);
-  geometry_msgs::TransformStamped cam;
-  cam.header = alt.header;
-  cam.child_frame_id = camera_frame_;
-  cam.transform.translation.z = -profiler_->config().estimator.altimeter_offset;
-  cam.transform.rotation.x = 1.0;  // 180 deg about x: z -> -z, y -> -y
-  static_tf_.sendTransform({alt, cam});
 }
 
 void ProfilerRos::spoolerCb(const endurance_msgs::SpoolerState::ConstPtr& msg) {
@@ -247,13 +150,17 @@ void ProfilerRos::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   have_odom_ = true;
   odom_received_ = ros::Time::now();
   const auto& v = msg->twist.twist.linear;  // body frame; level when ice-picked
+  VehicleMotion motion;
+  motion.stamp = odom_received_.toSec();
+  motion.depth_rate = -v.z;
+  motion.horizontal_speed = std::hypot(v.x, v.y);
+  ice_pick_.update(motion);
   VehicleInput vehicle;
-  vehicle.stamp = odom_received_.toSec();
+  vehicle.stamp = motion.stamp;
   vehicle.valid = std::isfinite(msg->pose.pose.position.z);
   vehicle.depth = -msg->pose.pose.position.z;  // map is ENU with z up at the water line
-  vehicle.depth_rate = -v.z;
-  vehicle.ice_picked = std::fabs(v.z) <= ice_pick_max_vertical_speed_ &&
-                       std::hypot(v.x, v.y) <= ice_pick_max_horizontal_speed_;
+  vehicle.depth_rate = motion.depth_rate;
+  vehicle.ice_picked = ice_pick_.decide(motion.stamp).resting;
   profiler_->updateVehicle(vehicle);
 }
 
@@ -288,7 +195,7 @@ SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
                            : std::to_string((now - spooler_received_).toSec()) + " s old")
                    << ")");
   }
-  if (have_odom_ && (now - odom_received_).toSec() > odom_timeout_) {
+  if (ice_pick_.decide(now.toSec()).reason == IcePickReason::STALE) {
     VehicleInput stale;
     stale.stamp = odom_received_.toSec();
     stale.valid = false;
@@ -347,66 +254,6 @@ void ProfilerRos::publishSpoolerCommand(const SpoolCommandOut& cmd, const ros::T
 
 void ProfilerRos::publishSafeStop(const ros::Time& now) {
   publishCommand(SpoolCommandOut(), now, true);
-}
-
-void ProfilerRos::publishGeometry(const ros::Time& now) {
-  const HeightEstimate e = profiler_->estimator().estimate(now.toSec());
-  // Sonde below the cable exit: from the estimate when there is one, else from the payout.
-  double drop = std::max(0.0, spooler_.payout);
-  if (e.state != EstimatorState::UNINITIALIZED && have_odom_) {
-    const double spooler_depth =
-        -odom_.pose.pose.position.z + profiler_->config().spooler_depth_offset;
-    drop = std::max(0.0, e.sonde_depth - spooler_depth);
-  }
-  geometry_msgs::TransformStamped tf;
-  tf.header.stamp = now;
-  tf.header.frame_id = spooler_frame_;
-  tf.child_frame_id = sonde_frame_;
-  tf.transform.translation.z = -drop;
-  tf.transform.rotation.w = 1.0;
-  // One transform per stamp: the control loop and the idle timer may both run at one sim-time
-  // instant, and a repeated stamp makes every tf listener warn (TF_REPEATED_DATA).
-  if (now > last_geometry_stamp_) {
-    tf_.sendTransform(tf);
-    last_geometry_stamp_ = now;
-  }
-
-  visualization_msgs::MarkerArray markers;
-  visualization_msgs::Marker cable;
-  cable.header = tf.header;
-  cable.ns = "sonde_cable";
-  cable.id = 0;
-  cable.type = visualization_msgs::Marker::LINE_STRIP;
-  cable.action = visualization_msgs::Marker::ADD;
-  cable.pose.orientation.w = 1.0;
-  cable.scale.x = 0.02;  // [m] drawn wider than the real 4 mm to be visible
-  cable.color.r = 1.0;
-  cable.color.g = 0.8;
-  cable.color.b = 0.1;
-  cable.color.a = 1.0;
-  geometry_msgs::Point top;
-  geometry_msgs::Point bottom;
-  bottom.z = -drop;
-  cable.points = {top, bottom};
-  markers.markers.push_back(cable);
-  visualization_msgs::Marker sonde;
-  sonde.header = tf.header;
-  sonde.header.frame_id = sonde_frame_;
-  sonde.ns = "sonde_body";
-  sonde.id = 1;
-  sonde.type = visualization_msgs::Marker::CYLINDER;
-  sonde.action = visualization_msgs::Marker::ADD;
-  sonde.pose.orientation.w = 1.0;
-  sonde.pose.position.z = -0.15;
-  sonde.scale.x = 0.1;
-  sonde.scale.y = 0.1;
-  sonde.scale.z = 0.6;
-  sonde.color.r = 0.2;
-  sonde.color.g = 0.6;
-  sonde.color.b = 1.0;
-  sonde.color.a = 1.0;
-  markers.markers.push_back(sonde);
-  marker_pub_.publish(markers);
 }
 
 endurance_msgs::ProfileResult ProfilerRos::makeResult() const {
@@ -628,6 +475,7 @@ void ProfilerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("altimeter_rejected", e.rejected_returns);
   status.add("altimeter_dropouts", e.dropouts);
   status.add("stale_measurements", e.stale_measurements);
+  status.add("ice_pick", ice_pick_.decide(now.toSec()).message);
   status.add("casts", cast_number_);
   status.add("last_outcome", toString(profiler_->result().outcome));
 }

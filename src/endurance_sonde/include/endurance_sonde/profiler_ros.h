@@ -1,6 +1,8 @@
 // ROS wrapper of the profiler: the endurance_msgs/Profile action server, the manual-mode service,
 // the winch command, the binned profile, sonde_link in tf and the cable marker. All decisions are
-// made by the ROS-free Profiler; this class only converts messages and keeps time.
+// made by the ROS-free core (the Profiler, and the IcePickDetector fed from nav/odom); this class
+// only converts messages and keeps time. Parameters are read in profiler_params.cpp, tf and markers
+// are published from profiler_markers.cpp.
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
@@ -22,6 +24,7 @@
 #include <string>
 
 #include "endurance_common/params.h"
+#include "endurance_sonde/ice_pick_detector.h"
 #include "endurance_sonde/profiler.h"
 
 namespace endurance_sonde {
@@ -37,7 +40,9 @@ class ProfilerRos {
   // allowed range when a parameter is invalid; nothing is started then.
 
  private:
+  // profiler_params.cpp
   void loadParameters(endurance_common::ParamReader& params, ProfilerConfig* config);
+  // profiler_markers.cpp
   void publishFixedFrames();
   void executeCb(const endurance_msgs::ProfileGoalConstPtr& goal);
   void executeCast(const endurance_msgs::ProfileGoalConstPtr& goal);
@@ -58,7 +63,7 @@ class ProfilerRos {
   void publishCommand(const SpoolCommandOut& cmd, const ros::Time& now, bool force = false);
   void publishSpoolerCommand(const SpoolCommandOut& cmd, const ros::Time& now);
   void publishSafeStop(const ros::Time& now);
-  void publishGeometry(const ros::Time& now);
+  void publishGeometry(const ros::Time& now);  // profiler_markers.cpp
   void setPriorLocked(const ros::Time& now);
   endurance_msgs::ProfileResult makeResult() const;
   void publishProfile(const ros::Time& now);
@@ -76,11 +81,10 @@ class ProfilerRos {
   std::string altimeter_frame_ = "sonde_altimeter_link";
   std::string camera_frame_ = "sonde_camera_optical_frame";
   std::string map_frame_ = "map";
-  double control_rate_ = 20.0;                   // [Hz]
-  double spooler_timeout_ = 0.5;                 // [s]
-  double odom_timeout_ = 1.0;                    // [s]
-  double ice_pick_max_vertical_speed_ = 0.03;    // [m/s]
-  double ice_pick_max_horizontal_speed_ = 0.05;  // [m/s]
+  double control_rate_ = 20.0;        // [Hz]
+  double spooler_timeout_ = 0.5;      // [s]
+  double odom_timeout_ = 1.0;         // [s]
+  IcePickConfig ice_pick_config_;     // ice_pick_max_{vertical,horizontal}_speed, odom_timeout
   double dvl_depth_offset_ = 0.0;     // [m] DVL transducer below the vehicle depth reference
   double dvl_timeout_ = 5.0;          // [s] older altitudes are not used as a prior
   double prior_sigma_ = 0.5;          // [m]
@@ -94,6 +98,7 @@ class ProfilerRos {
   bool have_odom_ = false;
   ros::Time odom_received_;
   nav_msgs::Odometry odom_;
+  IcePickDetector ice_pick_;  // fed from nav/odom
   bool have_dvl_ = false;
   ros::Time dvl_received_;
   double dvl_altitude_ = 0.0;
