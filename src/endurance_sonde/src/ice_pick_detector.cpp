@@ -47,16 +47,19 @@ void IcePickDetector::update(const VehicleMotion& motion) {
 }
 
 IcePickDecision IcePickDetector::decide(double now) const {
+  return decideAtAge(now - latest_.stamp);
+}
+
+IcePickDecision IcePickDetector::decideAtAge(double age) const {
   IcePickDecision d;
   std::ostringstream os;
   os.precision(3);
   if (!have_state_) {
     d.reason = IcePickReason::NO_STATE;
     os << "no vehicle motion state yet";
-  } else if (now - latest_.stamp > config_.timeout) {
+  } else if (age > config_.timeout) {
     d.reason = IcePickReason::STALE;
-    os << "vehicle motion state " << now - latest_.stamp << " s old (timeout " << config_.timeout
-       << " s)";
+    os << "vehicle motion state " << age << " s old (timeout " << config_.timeout << " s)";
   } else if (!std::isfinite(latest_.depth_rate) || !std::isfinite(latest_.horizontal_speed)) {
     d.reason = IcePickReason::INVALID;
     os << "vehicle speed not finite";

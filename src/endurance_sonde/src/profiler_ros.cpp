@@ -160,7 +160,7 @@ void ProfilerRos::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   vehicle.valid = std::isfinite(msg->pose.pose.position.z);
   vehicle.depth = -msg->pose.pose.position.z;  // map is ENU with z up at the water line
   vehicle.depth_rate = motion.depth_rate;
-  vehicle.ice_picked = ice_pick_.decide(motion.stamp).resting;
+  vehicle.ice_picked = ice_pick_.decideAtAge(0.0).resting;
   profiler_->updateVehicle(vehicle);
 }
 
@@ -195,7 +195,7 @@ SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
                            : std::to_string((now - spooler_received_).toSec()) + " s old")
                    << ")");
   }
-  if (ice_pick_.decide(now.toSec()).reason == IcePickReason::STALE) {
+  if (ice_pick_.decideAtAge((now - odom_received_).toSec()).reason == IcePickReason::STALE) {
     VehicleInput stale;
     stale.stamp = odom_received_.toSec();
     stale.valid = false;
@@ -475,7 +475,7 @@ void ProfilerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("altimeter_rejected", e.rejected_returns);
   status.add("altimeter_dropouts", e.dropouts);
   status.add("stale_measurements", e.stale_measurements);
-  status.add("ice_pick", ice_pick_.decide(now.toSec()).message);
+  status.add("ice_pick", ice_pick_.decideAtAge((now - odom_received_).toSec()).message);
   status.add("casts", cast_number_);
   status.add("last_outcome", toString(profiler_->result().outcome));
 }

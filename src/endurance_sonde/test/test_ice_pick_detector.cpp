@@ -60,6 +60,8 @@ TEST(IcePickDetector, StaleAndInvalidStatesAreNotResting) {
   EXPECT_EQ(stale.reason, IcePickReason::STALE);
   EXPECT_NE(stale.message.find("old"), std::string::npos) << stale.message;
   EXPECT_TRUE(d.decide(99.0).resting);  // a clock behind the stamp is no staleness
+  EXPECT_TRUE(d.decideAtAge(0.5).resting);
+  EXPECT_EQ(d.decideAtAge(0.500001).reason, IcePickReason::STALE);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   d.update(motion(101.0, nan, 0.0));

@@ -50,6 +50,9 @@ class IcePickDetector {
   const VehicleMotion& latest() const { return latest_; }
   // The decision at time `now` [s] from the latest motion state.
   IcePickDecision decide(double now) const;
+  // The same, given the latest state's age [s] (now - its stamp) measured by the caller: ros::Time
+  // differences are exact in nanoseconds, a difference of two stamps in seconds since 1970 is not.
+  IcePickDecision decideAtAge(double age) const;
 
  private:
   IcePickConfig config_;
