@@ -4,9 +4,9 @@ project(endurance_sonde)
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  endurance_common
   actionlib
   diagnostic_updater
+  endurance_common
   endurance_msgs
   geometry_msgs
   nav_msgs
