@@ -630,6 +630,7 @@ SpoolCommandOut Profiler::stepDescending(const SpoolerInput& s, const HeightEsti
   }
   if (!arrivedAt(a.target, s.payout)) return a.cmd;
   enterPhase(Phase::SETTLING, s.stamp);
+  // Settling starts now: with settle_time 0 the turn-around is at once.
   if (s.stamp - phase_stamp_ >= config_.settle_time) turnAround(s, est);
   return a.cmd;
 }
