@@ -20,6 +20,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(OpenCV REQUIRED COMPONENTS core videoio)
 find_package(benchmark QUIET)
+find_package(nlohmann_json 3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -39,7 +40,6 @@ add_library(${PROJECT_NAME}_core
   src/copley_scheduler.cpp
   src/protocol/ascii_util.cpp
   src/protocol/copley.cpp
-  src/protocol/json_decoder.cpp
   src/protocol/line_framer.cpp
   src/protocol/mip.cpp
   src/protocol/pa500.cpp
@@ -81,9 +81,14 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PRO
   ${OpenCV_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
+# JSON front end of endurance_decode: the tool's own library (nlohmann-json), not in the core.
+add_library(endurance_decode_json STATIC tools/json_decoder.cpp)
+target_include_directories(endurance_decode_json PUBLIC tools)
+target_link_libraries(endurance_decode_json ${PROJECT_NAME}_core nlohmann_json::nlohmann_json)
+
 add_executable(endurance_decode tools/endurance_decode.cpp)
 target_include_directories(endurance_decode SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(endurance_decode ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(endurance_decode endurance_decode_json ${catkin_LIBRARIES})
 add_dependencies(endurance_decode ${catkin_EXPORTED_TARGETS})
 
 if(benchmark_FOUND)
@@ -115,11 +120,15 @@ if(CATKIN_ENABLE_TESTING)
     test/test_pa500.cpp
     test/test_sonde.cpp
     test/test_copley.cpp
-    test/test_json_decoder.cpp
   )
   target_compile_definitions(test_protocols PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   target_link_libraries(test_protocols ${PROJECT_NAME}_core yaml-cpp)
+
+  catkin_add_gtest(test_json_decoder test/test_main.cpp test/test_json_decoder.cpp)
+  target_compile_definitions(test_json_decoder PRIVATE
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  target_link_libraries(test_json_decoder endurance_decode_json)
 
   catkin_add_gtest(test_conversions test/test_main.cpp test/test_conversions.cpp)
   target_compile_definitions(test_conversions PRIVATE

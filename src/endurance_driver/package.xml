@@ -27,6 +27,8 @@
   <depend>roscpp</depend>
   <depend>endurance_common</depend>
   <depend>sensor_msgs</depend>
+  <!-- header-only, for the JSON output of endurance_decode -->
+  <build_depend>nlohmann-json-dev</build_depend>
 
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

@@ -3,8 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "endurance_driver/protocol/json_decoder.h"
 #include "endurance_driver/protocol/pa500.h"
+#include "json_decoder.h"
 #include "test_util.h"
 
 namespace endurance_driver {

@@ -16,7 +16,7 @@
 
 #include <sys/stat.h>
 
-#include "endurance_driver/protocol/json_decoder.h"
+#include "json_decoder.h"
 
 namespace {
 

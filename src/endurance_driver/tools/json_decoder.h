@@ -1,6 +1,7 @@
-// Protocol-independent front end used by the endurance_decode tool: bytes in, one JSON object
-// per decoded message out (SI units, field names as in the endurance_msgs / sensor_msgs
-// message the driver publishes). ROS-free.
+// Protocol-independent front end of the endurance_decode tool: bytes in, one JSON object per
+// decoded message out (SI units, field names as in the endurance_msgs / sensor_msgs message
+// the driver publishes). ROS-free; the tool's own library (endurance_decode_json), not part of
+// endurance_driver_core, so the driver core does not depend on a JSON library.
 #pragma once
 
 #include <cstdint>
@@ -42,7 +43,8 @@ const std::vector<std::string>& protocolNames();
 std::unique_ptr<JsonDecoder> makeJsonDecoder(const std::string& protocol,
                                              const DecoderOptions& options);
 
-/// Compact JSON writer helpers (NaN/inf -> null).
+/// The tool's number and string text: %.15g (NaN/inf -> null); '"' and '\\' escaped, every
+/// byte outside printable ASCII as \u00XX.
 std::string jsonNumber(double v);
 std::string jsonString(const std::string& s);
 
