@@ -44,7 +44,10 @@ add_library(${PROJECT_NAME}_core
   src/protocol/mip.cpp
   src/protocol/pa500.cpp
   src/protocol/paroscientific.cpp
-  src/protocol/pd0.cpp
+  src/protocol/pd0_beams.cpp
+  src/protocol/pd0_decode.cpp
+  src/protocol/pd0_encode.cpp
+  src/protocol/pd0_stream.cpp
   src/protocol/psimssb.cpp
   src/protocol/sonde.cpp
   src/transport/file_transport.cpp

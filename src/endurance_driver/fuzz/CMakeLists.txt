@@ -22,7 +22,10 @@ add_library(fuzz_core STATIC
   ${PKG_DIR}/src/protocol/mip.cpp
   ${PKG_DIR}/src/protocol/pa500.cpp
   ${PKG_DIR}/src/protocol/paroscientific.cpp
-  ${PKG_DIR}/src/protocol/pd0.cpp
+  ${PKG_DIR}/src/protocol/pd0_beams.cpp
+  ${PKG_DIR}/src/protocol/pd0_decode.cpp
+  ${PKG_DIR}/src/protocol/pd0_encode.cpp
+  ${PKG_DIR}/src/protocol/pd0_stream.cpp
   ${PKG_DIR}/src/protocol/psimssb.cpp
   ${PKG_DIR}/src/protocol/sonde.cpp
 )
