@@ -108,97 +108,39 @@ std::uint16_t fletcher16(const std::uint8_t* data, std::size_t n) {
   return static_cast<std::uint16_t>((a << 8) | b);
 }
 
-void MipParser::finish(Output& out) {
-  parse(out, true);
-  stats_.bytes_discarded += buf_.size();
-  buf_.clear();
-  torn_remaining_ = 0;
+bool FrameFormat::checksumOk(const std::uint8_t* frame, std::size_t length) const {
+  return fletcher16(frame, length - 2) == readU16(frame + length - 2);
 }
 
 void MipParser::feed(const std::uint8_t* data, std::size_t n, Output& out) {
-  buf_.append(data, n);
-  parse(out, false);
+  framer_.feed(data, n, stats_, [&](const std::uint8_t* frame, std::size_t length) {
+    return onFrame(frame, length, out);
+  });
 }
 
-void MipParser::drop(std::size_t k) {
-  stats_.bytes_discarded += k;
-  suspect_remaining_ = suspect_remaining_ > k ? suspect_remaining_ - k : 0;
-  torn_remaining_ = torn_remaining_ > k ? torn_remaining_ - k : 0;
-  buf_.consume(k);
+void MipParser::finish(Output& out) {
+  framer_.finish(stats_, [&](const std::uint8_t* frame, std::size_t length) {
+    return onFrame(frame, length, out);
+  });
 }
 
-void MipParser::parse(Output& out, bool flushing) {
-  while (buf_.size() >= 2) {
-    const std::uint8_t* p = buf_.data();
-    if (p[0] != kSync1 || p[1] != kSync2) {
-      // Hunt for the next sync pair; count the run of garbage once.
-      std::size_t skip = 1;
-      while (skip + 1 < buf_.size() && !(p[skip] == kSync1 && p[skip + 1] == kSync2)) {
-        ++skip;
-      }
-      if (skip + 1 >= buf_.size() && p[buf_.size() - 1] == kSync1) {
-        skip = buf_.size() - 1;  // keep a trailing 0x75, it may start the next packet
-      } else if (skip + 1 >= buf_.size()) {
-        skip = buf_.size();
-      }
-      if (!hunting_) {
-        ++stats_.resyncs;
-        hunting_ = true;
-      }
-      drop(skip);
-      continue;
-    }
-    if (buf_.size() < 4 || buf_.size() < 6u + p[3]) {
-      if (!flushing) {
-        return;  // wait for the rest of the packet
-      }
-      if (torn_remaining_ == 0) {
-        ++stats_.truncated;
-        torn_remaining_ = buf_.size() >= 4 ? 6u + p[3] : buf_.size();
-      }
-      hunting_ = false;
-      drop(1);
-      continue;
-    }
-    const std::size_t payload_len = p[3];
-    const std::size_t total = 4 + payload_len + 2;
-    const std::uint16_t expected = fletcher16(p, 4 + payload_len);
-    const std::uint16_t got = readU16(p + 4 + payload_len);
-    MipPacket packet;
-    packet.descriptor_set = p[2];
-    if (expected != got || !splitFields(p + 4, payload_len, packet)) {
-      if (expected != got) {
-        ++stats_.checksum_failures;
-      } else {
-        ++stats_.malformed;
-      }
-      // Drop only the first sync byte: a good packet may start inside this bad one.
-      hunting_ = false;
-      drop(1);
-      suspect_remaining_ = total - 1;
-      continue;
-    }
-    if (suspect_remaining_ > 0) {
-      // The previous "bad checksum" packet was in fact cut short by this good one.
-      if (stats_.checksum_failures > 0) {
-        --stats_.checksum_failures;
-      }
-      ++stats_.truncated;
-      suspect_remaining_ = 0;
-    }
-    hunting_ = false;
-    ++stats_.frames_ok;
-    if (packet.descriptor_set == kSensorDataSet) {
-      AhrsSample sample;
-      if (decodeAhrs(packet, sample)) {
-        out.ahrs.push_back(sample);
-      } else {
-        ++stats_.malformed;
-      }
-    }
-    out.packets.push_back(std::move(packet));
-    buf_.consume(total);
+bool MipParser::onFrame(const std::uint8_t* frame, std::size_t length, Output& out) {
+  MipPacket packet;
+  packet.descriptor_set = frame[2];
+  if (!splitFields(frame + FrameFormat::kHeaderLength, length - FrameFormat::kHeaderLength - 2,
+                   packet)) {
+    return false;
   }
+  if (packet.descriptor_set == kSensorDataSet) {
+    AhrsSample sample;
+    if (decodeAhrs(packet, sample)) {
+      out.ahrs.push_back(sample);
+    } else {
+      ++stats_.malformed;
+    }
+  }
+  out.packets.push_back(std::move(packet));
+  return true;
 }
 
 bool decodeAhrs(const MipPacket& packet, AhrsSample& out) {

@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "endurance_driver/protocol/byte_buffer.h"
+#include "endurance_driver/protocol/binary_framer.h"
 #include "endurance_driver/protocol/parser_stats.h"
 
 namespace endurance_driver {
@@ -77,6 +77,18 @@ struct AhrsSample {
   std::uint16_t gps_time_flags = 0;
 };
 
+/// MIP framing for BinaryFramer: 0x75 0x65, descriptor set, payload length, payload, then the
+/// Fletcher-16 of everything before it (sent a, b).
+struct FrameFormat {
+  static constexpr std::uint8_t kSync1 = mip::kSync1;
+  static constexpr std::uint8_t kSync2 = mip::kSync2;
+  static constexpr std::size_t kHeaderLength = 4;  ///< sync pair, descriptor set, payload length
+  std::size_t frameLength(const std::uint8_t* frame, std::size_t /*available*/) const {
+    return kHeaderLength + frame[3] + 2;
+  }
+  bool checksumOk(const std::uint8_t* frame, std::size_t length) const;
+};
+
 /// Streaming MIP parser: feed arbitrary chunks, get packets back.
 class MipParser {
  public:
@@ -93,13 +105,10 @@ class MipParser {
   const ParserStats& stats() const { return stats_; }
 
  private:
-  void parse(Output& out, bool flushing);
-  void drop(std::size_t k);
-  std::size_t torn_remaining_ = 0;
-  ByteBuffer buf_;
+  /// One checksum-verified frame: false when its fields do not tile the payload.
+  bool onFrame(const std::uint8_t* frame, std::size_t length, Output& out);
+  BinaryFramer<FrameFormat> framer_;
   ParserStats stats_;
-  bool hunting_ = false;
-  std::size_t suspect_remaining_ = 0;  // bytes left in the span of the last failed packet
 };
 
 /// Decodes a verified packet of the sensor data set; false when the set is not 0x80 or a

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "endurance_driver/protocol/byte_buffer.h"
+#include "endurance_driver/protocol/binary_framer.h"
 #include "endurance_driver/protocol/parser_stats.h"
 
 namespace endurance_driver {
@@ -165,6 +165,24 @@ double altitude(const Ensemble& e);
 /// Slant range along a beam [m] from its vertical bottom-track range and the beam angle [rad].
 double slantRange(double vertical_range, double beam_angle);
 
+/// PD0 framing for BinaryFramer: 0x7F7F, then the ensemble byte count (bytes 2-3, checksum
+/// excluded) and the number of data types (byte 5); the 16-bit byte sum follows the ensemble.
+class FrameFormat {
+ public:
+  static constexpr std::uint8_t kSync1 = 0x7F;
+  static constexpr std::uint8_t kSync2 = 0x7F;
+  static constexpr std::size_t kHeaderLength = 6;  ///< id, byte count, spare, number of types
+  explicit FrameFormat(std::size_t max_ensemble_bytes) : max_ensemble_bytes_(max_ensemble_bytes) {}
+  /// Ensemble + checksum length; 0 for an implausible header: byte count or number of types
+  /// out of range, and as soon as the bytes are there, offsets that do not increase inside
+  /// the ensemble or a first data type that is not the fixed leader.
+  std::size_t frameLength(const std::uint8_t* frame, std::size_t available) const;
+  bool checksumOk(const std::uint8_t* frame, std::size_t length) const;
+
+ private:
+  std::size_t max_ensemble_bytes_;
+};
+
 /// Streaming PD0 parser: resynchronises on 0x7F7F after junk; a failed checksum drops a
 /// single byte so an ensemble starting inside the bad span is still found.
 class Pd0Parser {
@@ -172,7 +190,7 @@ class Pd0Parser {
   /// `max_ensemble_bytes`: headers claiming more are rejected at once instead of stalling the
   /// stream while waiting for bytes (a Workhorse ensemble with 128 cells is about 3.5 kB).
   explicit Pd0Parser(std::size_t max_ensemble_bytes = 16384)
-      : max_ensemble_bytes_(max_ensemble_bytes) {}
+      : framer_(FrameFormat(max_ensemble_bytes)) {}
   void feed(const std::uint8_t* data, std::size_t n, std::vector<Ensemble>& out);
   /// End of stream: a torn final ensemble is counted as truncated and the bytes after a
   /// bogus header are still searched for complete ensembles.
@@ -180,13 +198,8 @@ class Pd0Parser {
   const ParserStats& stats() const { return stats_; }
 
  private:
-  void parse(std::vector<Ensemble>& out, bool flushing);
-  std::size_t max_ensemble_bytes_;
-  std::size_t torn_remaining_ = 0;
-  ByteBuffer buf_;
+  BinaryFramer<FrameFormat> framer_;
   ParserStats stats_;
-  bool hunting_ = false;
-  std::size_t suspect_remaining_ = 0;
 };
 
 /// Decodes one checksum-verified ensemble (length = header bytes, no checksum); false with a
