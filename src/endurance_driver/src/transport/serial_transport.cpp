@@ -130,24 +130,12 @@ Transport::ReadResult SerialTransport::read(std::uint8_t* buffer, std::size_t ca
     r.status = Status::kDisconnected;
     return r;
   }
-  const int w = waitReadable(fd_, timeout);
-  if (w == 0) {
-    return r;
+  r = pollAndRead(fd_, timeout, stats_, [&] { return ::read(fd_, buffer, capacity); });
+  if (r.status == Status::kDisconnected) {
+    // EIO / hang-up: the device went away (USB adapter unplugged, pty closed).
+    ++stats_.disconnects;
+    close();
   }
-  const ssize_t n = w > 0 ? ::read(fd_, buffer, capacity) : -1;
-  if (n > 0) {
-    r.status = Status::kData;
-    r.bytes = static_cast<std::size_t>(n);
-    stats_.bytes_in += r.bytes;
-    return r;
-  }
-  if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
-    return r;
-  }
-  // EIO / hang-up: the device went away (USB adapter unplugged, pty closed).
-  ++stats_.disconnects;
-  close();
-  r.status = Status::kDisconnected;
   return r;
 }
 

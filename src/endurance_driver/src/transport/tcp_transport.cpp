@@ -126,22 +126,11 @@ Transport::ReadResult TcpTransport::read(std::uint8_t* buffer, std::size_t capac
   }
   const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
       deadline - std::chrono::steady_clock::now());
-  const int w = waitReadable(fd_, std::max(left, std::chrono::milliseconds(0)));
-  if (w == 0) {
-    return r;
+  r = pollAndRead(fd_, std::max(left, std::chrono::milliseconds(0)), stats_,
+                  [&] { return ::recv(fd_, buffer, capacity, MSG_DONTWAIT); });
+  if (r.status == Status::kDisconnected) {
+    lost();  // orderly close (0 bytes) or error: reconnect after the backoff
   }
-  const ssize_t n = w > 0 ? ::recv(fd_, buffer, capacity, MSG_DONTWAIT) : -1;
-  if (n > 0) {
-    r.status = Status::kData;
-    r.bytes = static_cast<std::size_t>(n);
-    stats_.bytes_in += r.bytes;
-    return r;
-  }
-  if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
-    return r;
-  }
-  lost();  // orderly close (n == 0) or error: reconnect after the backoff
-  r.status = Status::kDisconnected;
   return r;
 }
 

@@ -105,21 +105,21 @@ Transport::ReadResult UdpTransport::read(std::uint8_t* buffer, std::size_t capac
     r.status = Status::kDisconnected;
     return r;
   }
-  if (waitReadable(fd_, timeout) <= 0) {
-    return r;
-  }
-  sockaddr_storage from{};
-  socklen_t flen = sizeof(from);
-  const ssize_t n =
-      ::recvfrom(fd_, buffer, capacity, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &flen);
-  if (n > 0) {
-    if (remote_.empty()) {
+  r = pollAndRead(fd_, timeout, stats_, [&] {
+    sockaddr_storage from{};
+    socklen_t flen = sizeof(from);
+    const ssize_t n =
+        ::recvfrom(fd_, buffer, capacity, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &flen);
+    if (n > 0 && remote_.empty()) {
       peer_.assign(reinterpret_cast<std::uint8_t*>(&from),
                    reinterpret_cast<std::uint8_t*>(&from) + flen);
     }
-    r.status = Status::kData;
-    r.bytes = static_cast<std::size_t>(n);
-    stats_.bytes_in += r.bytes;
+    return n;
+  });
+  if (r.status == Status::kDisconnected) {
+    // A datagram socket has no link to lose: an empty datagram or a receive error (an ICMP
+    // port unreachable after a reply) is only "nothing this time".
+    r.status = Status::kTimeout;
   }
   return r;
 }
