@@ -33,6 +33,12 @@ bool parseDoubleArg(const char* text, double* out) {
   return end != text && *end == '\0';
 }
 
+void printCounters(const endurance_driver::protocol::ParserStats& s) {
+  std::cerr << "frames_ok=" << s.frames_ok << " checksum_failures=" << s.checksum_failures
+            << " resyncs=" << s.resyncs << " bytes_discarded=" << s.bytes_discarded
+            << " truncated=" << s.truncated << " malformed=" << s.malformed << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,10 +139,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     decoder->finish(std::cout);
-    const auto& s = decoder->stats();
-    std::cerr << "frames_ok=" << s.frames_ok << " checksum_failures=" << s.checksum_failures
-              << " resyncs=" << s.resyncs << " bytes_discarded=" << s.bytes_discarded
-              << " truncated=" << s.truncated << " malformed=" << s.malformed << "\n";
+    printCounters(decoder->stats());
     return 0;
   }
   struct stat st {};
@@ -164,9 +167,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   decoder->finish(std::cout);
-  const auto& s = decoder->stats();
-  std::cerr << "frames_ok=" << s.frames_ok << " checksum_failures=" << s.checksum_failures
-            << " resyncs=" << s.resyncs << " bytes_discarded=" << s.bytes_discarded
-            << " truncated=" << s.truncated << " malformed=" << s.malformed << "\n";
+  printCounters(decoder->stats());
   return 0;
 }

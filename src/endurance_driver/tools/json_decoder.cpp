@@ -246,41 +246,32 @@ void writeLines(const Records& records, std::ostream& out) {
   }
 }
 
-class MipJson : public JsonDecoder {
+// The binary protocols: feed and finish both return records (finish: frames complete in the
+// buffer at the end of the stream).
+const std::vector<mip::AhrsSample>& records(const mip::MipParser::Output& o) { return o.ahrs; }
+const std::vector<pd0::Ensemble>& records(const std::vector<pd0::Ensemble>& v) { return v; }
+
+template <typename Parser, typename Output>
+class FramedJson : public JsonDecoder {
  public:
   void feed(const std::uint8_t* d, std::size_t n, std::ostream& out) override {
-    mip::MipParser::Output o;
+    Output o;
     parser_.feed(d, n, o);
-    writeLines(o.ahrs, out);
+    writeLines(records(o), out);
   }
   void finish(std::ostream& out) override {
-    mip::MipParser::Output o;
+    Output o;
     parser_.finish(o);
-    writeLines(o.ahrs, out);
+    writeLines(records(o), out);
   }
   const ParserStats& stats() const override { return parser_.stats(); }
 
  private:
-  mip::MipParser parser_;
+  Parser parser_;
 };
 
-class Pd0Json : public JsonDecoder {
- public:
-  void feed(const std::uint8_t* d, std::size_t n, std::ostream& out) override {
-    std::vector<pd0::Ensemble> ens;
-    parser_.feed(d, n, ens);
-    writeLines(ens, out);
-  }
-  void finish(std::ostream& out) override {
-    std::vector<pd0::Ensemble> ens;
-    parser_.finish(ens);
-    writeLines(ens, out);
-  }
-  const ParserStats& stats() const override { return parser_.stats(); }
-
- private:
-  pd0::Pd0Parser parser_;
-};
+using MipJson = FramedJson<mip::MipParser, mip::MipParser::Output>;
+using Pd0Json = FramedJson<pd0::Pd0Parser, std::vector<pd0::Ensemble>>;
 
 // The line protocols: feed(bytes, records), finish() without output (a torn last line is
 // only counted).
