@@ -4,10 +4,10 @@ project(endurance_driver)
 add_compile_options(-std=c++17 -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  endurance_common
   camera_info_manager
   cv_bridge
   diagnostic_updater
+  endurance_common
   endurance_msgs
   geometry_msgs
   image_transport
