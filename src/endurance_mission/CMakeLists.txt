@@ -52,11 +52,17 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets frame_publisher sc
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The stack's use-case launch files, its YAML files and the operator views live at the workspace
-# root (launch/, config/, rviz/); they install here side by side, so that their
-# $(dirname)/../config paths hold in the install space as in the source tree:
-# `roslaunch endurance_mission sim.launch` from install/setup.bash.
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../launch ${CMAKE_CURRENT_SOURCE_DIR}/../../config
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# root (launch/, config/, rviz/); this package links them (config -> ../../config, ...), so that
+# `roslaunch endurance_mission sim.launch` and $(find endurance_mission)/config work in devel, and
+# installs their contents side by side, so that their $(dirname)/../config paths hold in the
+# install space as in the source tree.
+# install() would copy the links themselves, so their targets are installed; catkin_lint cannot
+# follow REALPATH and reads the directory as '/', hence the pragma for this one line.
+foreach(dir config launch rviz)
+  get_filename_component(target ${CMAKE_CURRENT_SOURCE_DIR}/${dir} REALPATH)
+  #catkin_lint: ignore_once external_directory
+  install(DIRECTORY ${target}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
+endforeach()
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

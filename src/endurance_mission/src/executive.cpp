@@ -9,17 +9,28 @@ using endurance_common::FieldCheck;
 
 const char* toString(MissionStateId s) {
   switch (s) {
-    case S::IDLE: return "IDLE";
-    case S::DESCEND_FROM_HOLE: return "DESCEND_FROM_HOLE";
-    case S::TRANSIT: return "TRANSIT";
-    case S::ICE_PICK: return "ICE_PICK";
-    case S::PROFILE: return "PROFILE";
-    case S::RETURN: return "RETURN";
-    case S::DOCK: return "DOCK";
-    case S::DONE: return "DONE";
-    case S::PAUSED: return "PAUSED";
-    case S::HOLD: return "HOLD";
-    case S::ABORTED: return "ABORTED";
+    case S::IDLE:
+      return "IDLE";
+    case S::DESCEND_FROM_HOLE:
+      return "DESCEND_FROM_HOLE";
+    case S::TRANSIT:
+      return "TRANSIT";
+    case S::ICE_PICK:
+      return "ICE_PICK";
+    case S::PROFILE:
+      return "PROFILE";
+    case S::RETURN:
+      return "RETURN";
+    case S::DOCK:
+      return "DOCK";
+    case S::DONE:
+      return "DONE";
+    case S::PAUSED:
+      return "PAUSED";
+    case S::HOLD:
+      return "HOLD";
+    case S::ABORTED:
+      return "ABORTED";
   }
   return "?";
 }
@@ -57,10 +68,17 @@ void Executive::enter(MissionStateId s, double t, const std::string& reason) {
   reason_ = reason;
   entered_ = t;
   switch (s) {
-    case S::DESCEND_FROM_HOLE: pending_ = Directive::Action::DOCK_DESCEND; break;
-    case S::PROFILE: pending_ = Directive::Action::PROFILE; break;
-    case S::DOCK: pending_ = Directive::Action::DOCK_ASCEND; break;
-    default: break;
+    case S::DESCEND_FROM_HOLE:
+      pending_ = Directive::Action::DOCK_DESCEND;
+      break;
+    case S::PROFILE:
+      pending_ = Directive::Action::PROFILE;
+      break;
+    case S::DOCK:
+      pending_ = Directive::Action::DOCK_ASCEND;
+      break;
+    default:
+      break;
   }
 }
 
@@ -139,8 +157,8 @@ Directive Executive::step(const ExecutiveInput& in) {
     ++point_;
     profile_tries_ = 0;
     if (going_home_ || point_ >= plan_.points.size()) {
-      enter(S::RETURN, in.t, why + (point_ >= plan_.points.size() ? "; last point: home"
-                                                                  : "; going home"));
+      enter(S::RETURN, in.t,
+            why + (point_ >= plan_.points.size() ? "; last point: home" : "; going home"));
     } else {
       enter(S::TRANSIT, in.t, why + "; to point " + std::to_string(point_));
     }
@@ -155,8 +173,9 @@ Directive Executive::step(const ExecutiveInput& in) {
     } else if (in.horizontal_sigma > c_.max_drift_sigma) {
       resume_state_ = state_;
       hold_position_ = in.position;
-      enter(S::HOLD, in.t, "drift sigma " + num(in.horizontal_sigma) + " m > " +
-                               num(c_.max_drift_sigma) + " m: resting against the ice");
+      enter(S::HOLD, in.t,
+            "drift sigma " + num(in.horizontal_sigma) + " m > " + num(c_.max_drift_sigma) +
+                " m: resting against the ice");
     }
   }
   // The energy reserve: home after the current cast, at once from a transit.
@@ -217,8 +236,9 @@ Directive Executive::step(const ExecutiveInput& in) {
       } else if (in.profile == ActionStatus::FAILED) {
         ++profile_tries_;
         if (profile_tries_ < c_.profile_attempts) {
-          enter(S::PROFILE, in.t, "cast failed: retry " + std::to_string(profile_tries_ + 1) +
-                                      " of " + std::to_string(c_.profile_attempts));
+          enter(S::PROFILE, in.t,
+                "cast failed: retry " + std::to_string(profile_tries_ + 1) + " of " +
+                    std::to_string(c_.profile_attempts));
         } else {
           notes_.push_back("point " + std::to_string(point_) + " skipped after " +
                            std::to_string(profile_tries_) + " failed casts");
@@ -250,8 +270,9 @@ Directive Executive::step(const ExecutiveInput& in) {
           hold_position_ = in.position;
           notes_.push_back("docking failed " + std::to_string(dock_tries_) +
                            " times: waiting for the operator");
-          enter(S::HOLD, in.t, "docking failed: resting under the ice near the hole, operator "
-                               "asked to restart the search");
+          enter(S::HOLD, in.t,
+                "docking failed: resting under the ice near the hole, operator "
+                "asked to restart the search");
         }
       }
       break;

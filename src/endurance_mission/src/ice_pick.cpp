@@ -10,11 +10,16 @@ namespace endurance_mission {
 
 const char* toString(IcePickState s) {
   switch (s) {
-    case IcePickState::IDLE: return "IDLE";
-    case IcePickState::RISING: return "RISING";
-    case IcePickState::CONTACT: return "CONTACT";
-    case IcePickState::SETTLED: return "SETTLED";
-    case IcePickState::FAILED: return "FAILED";
+    case IcePickState::IDLE:
+      return "IDLE";
+    case IcePickState::RISING:
+      return "RISING";
+    case IcePickState::CONTACT:
+      return "CONTACT";
+    case IcePickState::SETTLED:
+      return "SETTLED";
+    case IcePickState::FAILED:
+      return "FAILED";
   }
   return "?";
 }
@@ -34,8 +39,8 @@ void validate(const IcePickConfig& c) {
       "ice-pick parameter ");
   if (!error.empty()) throw endurance_common::ParamError("", error);
   if (c.leave_rate <= c.stop_rate) {
-    throw endurance_common::ParamError(
-        "leave_rate", "ice-pick parameter leave_rate must exceed stop_rate");
+    throw endurance_common::ParamError("leave_rate",
+                                       "ice-pick parameter leave_rate must exceed stop_rate");
   }
 }
 
@@ -78,7 +83,8 @@ IcePickState IcePickDetector::update(const IcePickInput& in) {
       if (stopped && in.t - stopped_since_ >= c_.contact_time) {
         if (at_ice) {
           why << "rise stopped at " << in.depth << " m (ice expected at " << c_.contact_depth
-              << " +- " << c_.contact_tolerance << " m)" << (bump_ ? ", touch felt by the IMU" : "");
+              << " +- " << c_.contact_tolerance << " m)"
+              << (bump_ ? ", touch felt by the IMU" : "");
           enter(IcePickState::CONTACT, in.t, why.str());
         } else {
           why << "stopped at " << in.depth << " m, not at the ice (" << c_.contact_depth << " +- "

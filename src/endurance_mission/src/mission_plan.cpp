@@ -53,8 +53,8 @@ std::string pointProblem(const LakeMap& lake, const Envelope& env, const CastOpt
   }
   const double glacier = lake.glacierDistance(p);
   if (glacier < env.glacier_keep_out) {
-    return "is " + fmt(glacier) + " m from the glacier face; allowed >= " +
-           fmt(env.glacier_keep_out) + " m";
+    return "is " + fmt(glacier) +
+           " m from the glacier face; allowed >= " + fmt(env.glacier_keep_out) + " m";
   }
   const double needed = lake.iceDraft() + cast.target_height + env.cast_clearance;
   if (depth < needed) {
@@ -137,8 +137,10 @@ MissionPlan loadMission(const ParamValue& tree, const std::string& source, const
   const bool has_grid = r.has("grid");
   if (has_points == has_grid) {
     throw ParamError(source + "points",
-                     source + "give either points (a list of {x, y}) or grid (spacing, radius, "
-                              "max_points), not " + (has_points ? "both" : "neither"));
+                     source +
+                         "give either points (a list of {x, y}) or grid (spacing, radius, "
+                         "max_points), not " +
+                         (has_points ? "both" : "neither"));
   }
   if (has_points) {
     const ParamValue* list = r.raw("points");
@@ -167,8 +169,8 @@ MissionPlan loadMission(const ParamValue& tree, const std::string& source, const
     const double spacing = r.number("grid/spacing", 100.0, 10.0, 1000.0, "m");
     const double radius = r.number("grid/radius", 500.0, Range::aboveTo(0.0, 5000.0), "m");
     const long max_points = r.integer("grid/max_points", 8, 1, 200);
-    for (const Eigen::Vector2d& p :
-         gridPoints(lake, envelope, defaults, spacing, radius, static_cast<std::size_t>(max_points))) {
+    for (const Eigen::Vector2d& p : gridPoints(lake, envelope, defaults, spacing, radius,
+                                               static_cast<std::size_t>(max_points))) {
       plan.points.push_back({p, defaults});
     }
     if (plan.points.empty()) {

@@ -81,7 +81,8 @@ struct World {
         const double step = std::min(to.norm(), d.speed * dt);
         if (to.norm() > 0.0) position += to.normalized() * step;
       }
-      ice_start = d.motion == Directive::Motion::ICE_PICK ? (ice_start < 0.0 ? t : ice_start) : -1.0;
+      ice_start =
+          d.motion == Directive::Motion::ICE_PICK ? (ice_start < 0.0 ? t : ice_start) : -1.0;
       energy_wh -= drain_w * dt / 3600.0;
       t += dt;
     }
@@ -109,10 +110,10 @@ TEST(Executive, AFourPointMissionFromHoleToHole) {
   EXPECT_EQ(ex.state(), S::DONE) << ex.reason();
   EXPECT_EQ(ex.casts(), 4u);
   EXPECT_TRUE(ex.notes().empty());
-  const std::vector<S> expected = {S::DESCEND_FROM_HOLE, S::TRANSIT, S::ICE_PICK, S::PROFILE,
+  const std::vector<S> expected = {S::DESCEND_FROM_HOLE, S::TRANSIT,  S::ICE_PICK, S::PROFILE,
                                    S::TRANSIT,           S::ICE_PICK, S::PROFILE,  S::TRANSIT,
-                                   S::ICE_PICK,          S::PROFILE, S::TRANSIT,  S::ICE_PICK,
-                                   S::PROFILE,           S::RETURN,  S::DOCK,     S::DONE};
+                                   S::ICE_PICK,          S::PROFILE,  S::TRANSIT,  S::ICE_PICK,
+                                   S::PROFILE,           S::RETURN,   S::DOCK,     S::DONE};
   EXPECT_EQ(w.visited, expected);
   const auto transitions = ex.takeTransitions();
   ASSERT_EQ(transitions.size(), expected.size());
@@ -176,7 +177,7 @@ TEST(Executive, DockNotFoundSearchesAgainOnTheEstimateThenAsksTheOperator) {
   EXPECT_NE(ex.reason().find("operator"), std::string::npos);
   ASSERT_EQ(w.search_centres.size(), 2u);
   EXPECT_EQ(w.search_centres[0], Eigen::Vector2d::Zero());  // the hole
-  EXPECT_EQ(w.search_centres[1], w.position);                // the navigation estimate
+  EXPECT_EQ(w.search_centres[1], w.position);               // the navigation estimate
   EXPECT_EQ(ex.restartSearch(w.t), "");
   w.run(ex, w.t + 1000.0);
   EXPECT_EQ(ex.state(), S::DONE);

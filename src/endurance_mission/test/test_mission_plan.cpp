@@ -82,8 +82,7 @@ TEST(MissionPlan, ListedPointsWithTheirCastOptionsAndTheEstimate) {
   EXPECT_DOUBLE_EQ(plan.length_m, 1200.0);
   const double transit_s = 1200.0 / 0.5;
   EXPECT_DOUBLE_EQ(plan.duration_s, transit_s + 2 * 20.0 * 60.0);
-  EXPECT_NEAR(plan.energy_wh, (300.0 * plan.duration_s + 800.0 * 0.125 * transit_s) / 3600.0,
-              1e-9);
+  EXPECT_NEAR(plan.energy_wh, (300.0 * plan.duration_s + 800.0 * 0.125 * transit_s) / 3600.0, 1e-9);
 }
 
 TEST(MissionPlan, AnUnknownKeyIsRefusedWithItsName) {
@@ -103,8 +102,7 @@ TEST(MissionPlan, APointOutsideTheLakeIsRefused) {
 
 TEST(MissionPlan, KeepOutFromTheShoreAndTheGlacierFace) {
   std::string e = errorOf("name: a\npoints:\n  - {x: 0.0, y: 580.0}\n");
-  EXPECT_NE(e.find("points[0] (0, 580) is 20 m from the shore; allowed >= 30 m"),
-            std::string::npos)
+  EXPECT_NE(e.find("points[0] (0, 580) is 20 m from the shore; allowed >= 30 m"), std::string::npos)
       << e;
   e = errorOf("name: a\npoints:\n  - {x: -1160.0, y: 0.0}\n");
   EXPECT_NE(e.find("is 40 m from the glacier face; allowed >= 50 m"), std::string::npos) << e;
@@ -113,8 +111,7 @@ TEST(MissionPlan, KeepOutFromTheShoreAndTheGlacierFace) {
 TEST(MissionPlan, WaterTooShallowForTheCastIsRefused) {
   // 45 m from the shore: 4.5 m of water, a 1 m cast under 3.2 m of ice needs 6.2 m.
   const std::string e = errorOf("name: a\npoints:\n  - {x: 1155.0, y: 0.0}\n");
-  EXPECT_NE(e.find("has 4.5 m of water, too shallow for a cast: needs >= 6.2 m"),
-            std::string::npos)
+  EXPECT_NE(e.find("has 4.5 m of water, too shallow for a cast: needs >= 6.2 m"), std::string::npos)
       << e;
 }
 
@@ -166,8 +163,8 @@ TEST(MissionPlan, AGridKeepsTheEnvelopeAndStartsNearTheHole) {
     EXPECT_DOUBLE_EQ((plan.points[i].position - plan.points[i - 1].position).norm(), 100.0);
   }
   // A grid reaching the shallows is cut to the points that keep it.
-  const auto wide = endurance_mission::gridPoints(lake, Envelope(), endurance_mission::CastOptions(),
-                                                  200.0, 5000.0, 200);
+  const auto wide = endurance_mission::gridPoints(
+      lake, Envelope(), endurance_mission::CastOptions(), 200.0, 5000.0, 200);
   for (const auto& p : wide) {
     EXPECT_GE(lake.depthAt(p), 3.2 + 1.0 + 2.0);
   }

@@ -58,7 +58,7 @@ struct ExecutiveInput {
   bool ice_pick_failed = false;
   ActionStatus dock = ActionStatus::NONE;
   ActionStatus profile = ActionStatus::NONE;
-  double energy_left_wh = 0.0;                         // [Wh] battery
+  double energy_left_wh = 0.0;  // [Wh] battery
 };
 
 /// What the executive wants done now.

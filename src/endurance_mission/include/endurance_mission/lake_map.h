@@ -1,5 +1,6 @@
 // What the mission planner and the safety checks know of the lake: the survey map the vehicle
-// carries (water depth, where the shore and the glacier face are, where the melt hole is). ROS-free.
+// carries (water depth, where the shore and the glacier face are, where the melt hole is).
+// ROS-free.
 #pragma once
 
 #include <Eigen/Core>

@@ -41,17 +41,17 @@ struct Envelope {
 
 /// Energy of a plan: hotel load all the time, thrust power growing with the cube of the speed.
 struct EnergyModel {
-  double battery_wh = 0.0;        // [Wh] usable capacity
-  double reserve_wh = 0.0;        // [Wh] kept for a full spiral search and the ascent
-  double hotel_w = 0.0;           // [W] electronics, sensors, lights
-  double thrust_w_at_1ms = 0.0;   // [W] electrical thrust power at 1 m/s (scales with v^3)
-  double cast_minutes = 0.0;      // [min] one cast at a point: ice-pick, profile, stow
+  double battery_wh = 0.0;       // [Wh] usable capacity
+  double reserve_wh = 0.0;       // [Wh] kept for a full spiral search and the ascent
+  double hotel_w = 0.0;          // [W] electronics, sensors, lights
+  double thrust_w_at_1ms = 0.0;  // [W] electrical thrust power at 1 m/s (scales with v^3)
+  double cast_minutes = 0.0;     // [min] one cast at a point: ice-pick, profile, stow
 };
 
 struct CastOptions {
   double target_height = 1.0;  // [m] above the bottom
   bool bottom_images = true;
-  double bin_size = 0.1;       // [m]
+  double bin_size = 0.1;  // [m]
 };
 
 struct MissionPoint {
@@ -62,12 +62,12 @@ struct MissionPoint {
 struct MissionPlan {
   std::string name;
   Eigen::Vector2d hole = Eigen::Vector2d::Zero();  // [m] map: where the mission starts and ends
-  std::vector<MissionPoint> points;  // in the order flown
-  double transit_depth = 5.0;        // [m]
-  double transit_speed = 0.5;        // [m/s]
-  double length_m = 0.0;             // hole -> every point -> hole, straight legs
-  double duration_s = 0.0;           // transit at transit_speed plus the casts
-  double energy_wh = 0.0;            // by the EnergyModel, reserve not included
+  std::vector<MissionPoint> points;                // in the order flown
+  double transit_depth = 5.0;                      // [m]
+  double transit_speed = 0.5;                      // [m/s]
+  double length_m = 0.0;                           // hole -> every point -> hole, straight legs
+  double duration_s = 0.0;                         // transit at transit_speed plus the casts
+  double energy_wh = 0.0;                          // by the EnergyModel, reserve not included
 };
 
 /// Reads and validates a mission tree (endurance_common::loadYamlFile of a mission file; errors
