@@ -49,12 +49,7 @@ void validate(const ExecutiveConfig& c) {
 }
 
 namespace {
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(3);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return endurance_common::formatNumber(v, 3); }
 }  // namespace
 
 Executive::Executive(MissionPlan plan, const ExecutiveConfig& config, double reserve_wh)

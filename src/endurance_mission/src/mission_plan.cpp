@@ -14,12 +14,7 @@ using endurance_common::Range;
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return endurance_common::formatNumber(v, 4); }
 
 CastOptions readCast(ParamReader& r, const std::string& path, const CastOptions& defaults) {
   CastOptions c = defaults;

@@ -72,6 +72,14 @@ struct Range {
   }
 };
 
+/// A number as messages write it: `digits` significant digits, no trailing zeros ("4.5", "1e+05").
+inline std::string formatNumber(double v, int digits = 4) {
+  std::ostringstream os;
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
 /// Throws ParamError unless `value` lies in `range`: "<field> = <value> <unit> outside <range>".
 /// For the validate() of ROS-free configs.
 inline double checkRange(const std::string& field, double value, const Range& range,
