@@ -35,6 +35,10 @@ fi
 mkdir -p "$results/install_space"
 if ! bash scripts/test_install_space.sh "$results/install_space/install_space.xml"; then
   echo "install_space: failed (see build/install_space.log, build/install_space_roslaunch.log)"
+  # A run that broke before writing its report still counts, as a failed case.
+  [ -s "$results/install_space/install_space.xml" ] ||
+    python3 scripts/junit_fail.py "$results/install_space/install_space.xml" install_space \
+      install_space build/install_space.log
 fi
 
 # 4. A short fuzz run of every parser (longer runs: `make fuzz`).

@@ -5,8 +5,8 @@
 # the JUnit XML given as $1. Run by scripts/run_tests.sh after the catkin tests (the simulator's
 # instruments use fixed 127.0.0.1 ports, so no other simulated lake may run at the same time).
 set -o pipefail
+out=$(realpath -m "$1")  # absolute: the launch below runs from /tmp
 cd "$(dirname "$0")/.."
-out=$1
 source scripts/env.sh
 log=build/install_space.log
 if ! make -C build install -j"${JOBS:-2}" > "$log" 2>&1; then
