@@ -21,14 +21,17 @@ checker=$PWD/test/endurance_system_tests/scripts/check_install_space.py
   export ENDURANCE_INSTALL_SPACE=$PWD/install
   export ROS_MASTER_URI=http://127.0.0.1:11391
   cd /tmp
-  roslaunch -p 11391 endurance_mission sim.launch docking:=false real_time_factor:=2 \
+  # A session of its own, so that the whole launch (roslaunch and every node it started) is
+  # ended together: a background job of a non-interactive shell ignores SIGINT, and a SIGKILL of
+  # roslaunch alone would leave its nodes running on the instruments' ports.
+  setsid roslaunch -p 11391 endurance_mission sim.launch docking:=false real_time_factor:=2 \
     > "$OLDPWD/build/install_space_roslaunch.log" 2>&1 &
   launch=$!
   python3 "$checker" "$out" >> "$OLDPWD/$log" 2>&1
   rc=$?
-  kill -INT $launch 2>/dev/null
-  for _ in $(seq 1 30); do kill -0 $launch 2>/dev/null || break; sleep 1; done
-  kill -KILL $launch 2>/dev/null
+  kill -TERM -- -$launch 2>/dev/null
+  for _ in $(seq 1 30); do kill -0 -- -$launch 2>/dev/null || break; sleep 1; done
+  kill -KILL -- -$launch 2>/dev/null
   wait $launch 2>/dev/null
   exit $rc
 )
