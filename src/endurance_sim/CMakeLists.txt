@@ -67,7 +67,13 @@ add_dependencies(lake_sim ${catkin_EXPORTED_TARGETS})
 
 # ROS-free device models (error models + protocol frames) and loopback sockets.
 add_library(${PROJECT_NAME}_emulators
-  src/emulators/device_models.cpp
+  src/emulators/emulator_config.cpp
+  src/emulators/model_ahrs.cpp
+  src/emulators/model_altimeter_sonde.cpp
+  src/emulators/model_depth.cpp
+  src/emulators/model_dvl.cpp
+  src/emulators/model_spooler.cpp
+  src/emulators/model_usbl.cpp
   src/emulators/sample_clock.cpp
   src/emulators/socket_server.cpp
   src/emulators/specific_force.cpp
