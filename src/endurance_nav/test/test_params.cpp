@@ -152,7 +152,7 @@ TEST(Params, EveryKeyOfTheShippedFilesIsRead) {
   loadConfig(params, &mounting, &frames);
   const NodeletParams p = loadNodeletParams(params);
   EXPECT_TRUE(p.publish_tf);
-  EXPECT_DOUBLE_EQ(p.checkpoint_period, 1.0);
+  EXPECT_DOUBLE_EQ(p.checkpoint_period, 0.2);  // config/navigation.yaml overrides the 1 s default
   EXPECT_TRUE(params.unread().empty()) << params.unreadMessage();
 }
 
