@@ -9,6 +9,7 @@ add_message_files(
   ContactState.msg
   Dvl.msg
   LightTarget.msg
+  IcePickState.msg
   MissionState.msg
   NavStatus.msg
   ProfileBin.msg

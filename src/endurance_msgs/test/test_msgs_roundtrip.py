@@ -49,8 +49,8 @@ class MsgsRoundtrip(unittest.TestCase):
         self.assertEqual(bytes(out.data), bytes([0x7f, 0x7f, 0x00, 0xff]))
 
     def test_every_message_serialises(self):
-        names = ['BinnedProfile', 'ContactState', 'Dvl', 'LightTarget', 'MissionState', 'NavStatus',
-                 'ProfileBin', 'RawData', 'SondeSample', 'SpoolerCommand', 'SpoolerState',
+        names = ['BinnedProfile', 'ContactState', 'Dvl', 'IcePickState', 'LightTarget',
+                 'MissionState', 'NavStatus', 'ProfileBin', 'RawData', 'SondeSample', 'SpoolerCommand', 'SpoolerState',
                  'ThrusterCommand', 'UsblFix', 'VelocitySetpoint', 'ProfileAction', 'DockAction']
         for name in names:
             cls = getattr(m, name)
