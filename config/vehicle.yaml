@@ -35,3 +35,17 @@ thrusters:
     # Two vertical thrusters fore and aft: heave and pitch.
     - {name: vert_fwd,  position: [ 0.45,  0.0, 0.3], direction: [0.0, 0.0, 1.0]}
     - {name: vert_aft,  position: [-0.45,  0.0, 0.3], direction: [0.0, 0.0, 1.0]}
+
+# Energy (endurance_mission: the executive's energy model and the mission planner). The seed paper
+# gives no battery figures; these are this stack's stated assumptions for a ~1.3 t hovering AUV of
+# its class, to be replaced by the vehicle's measured values:
+power:
+  battery_wh: 6000.0          # [Wh] usable capacity (assumption)
+  # Kept for the end of any mission: a full docking search (three spirals of up to 100 m radius at
+  # 0.3 m/s, ~25 min) and the ascent, at the hotel load plus ~1 kW of search thrust: ~550 Wh.
+  reserve_wh: 600.0           # [Wh]
+  hotel_w: 300.0              # [W] computers, navigation sensors, sonde, lights (assumption)
+  # Thruster power by momentum theory: P = T^1.5 / (eta * sqrt(2 rho A)), A = pi d^2 / 4.
+  propeller_diameter: 0.2     # [m]
+  propulsive_efficiency: 0.35 # [-] motor, drive and propeller together (typical 0.3-0.4)
+  cast_minutes: 12.0          # [min] planned per cast: ice-pick, profile to the bottom, stow

@@ -55,6 +55,17 @@ std::string num(double v) { return endurance_common::formatNumber(v, 3); }
 Executive::Executive(MissionPlan plan, const ExecutiveConfig& config, double reserve_wh)
     : plan_(std::move(plan)), c_(config), reserve_wh_(reserve_wh) {
   validate(c_);
+  outcomes_.assign(plan_.points.size(), PointOutcome::PLANNED);
+}
+
+std::size_t Executive::skipped() const {
+  std::size_t n = 0;
+  for (PointOutcome o : outcomes_) n += o == PointOutcome::SKIPPED ? 1 : 0;
+  return n;
+}
+
+PointOutcome Executive::outcome(std::size_t point) const {
+  return point < outcomes_.size() ? outcomes_[point] : PointOutcome::PLANNED;
 }
 
 void Executive::enter(MissionStateId s, double t, const std::string& reason) {
@@ -124,6 +135,7 @@ std::string Executive::skipPoint(double t) {
   }
   const bool casting = state_ == S::PROFILE;
   notes_.push_back("point " + std::to_string(point_) + " skipped by the operator");
+  outcomes_[point_] = PointOutcome::SKIPPED;
   ++point_;
   profile_tries_ = 0;
   if (going_home_ || point_ >= plan_.points.size()) {
@@ -201,6 +213,10 @@ Directive Executive::step(const ExecutiveInput& in) {
       }
       break;
     case S::TRANSIT: {
+      if (in.profile == ActionStatus::ACTIVE) {
+        d.motion = Directive::Motion::ICE_PICK;  // a cancelled cast still stowing: stay put
+        break;
+      }
       const MissionPoint& p = plan_.points[point_];
       d.motion = Directive::Motion::GOTO;
       d.target = p.position;
@@ -219,6 +235,7 @@ Directive Executive::step(const ExecutiveInput& in) {
         d.motion = Directive::Motion::IDLE;
       } else if (in.ice_pick_failed || in.t - entered_ > c_.ice_pick_timeout) {
         notes_.push_back("point " + std::to_string(point_) + " skipped: no rest against the ice");
+        outcomes_[point_] = PointOutcome::SKIPPED;
         next_point("no rest against the ice at point " + std::to_string(point_));
       }
       break;
@@ -226,6 +243,7 @@ Directive Executive::step(const ExecutiveInput& in) {
       d.motion = Directive::Motion::IDLE;  // resting against the ice, thrusters off
       if (in.profile == ActionStatus::SUCCEEDED) {
         ++casts_done_;
+        outcomes_[point_] = PointOutcome::CAST;
         next_point("cast " + std::to_string(casts_done_) + " done at point " +
                    std::to_string(point_));
       } else if (in.profile == ActionStatus::FAILED) {
@@ -237,11 +255,16 @@ Directive Executive::step(const ExecutiveInput& in) {
         } else {
           notes_.push_back("point " + std::to_string(point_) + " skipped after " +
                            std::to_string(profile_tries_) + " failed casts");
+          outcomes_[point_] = PointOutcome::SKIPPED;
           next_point("point " + std::to_string(point_) + " skipped after failed casts");
         }
       }
       break;
     case S::RETURN:
+      if (in.profile == ActionStatus::ACTIVE) {
+        d.motion = Directive::Motion::ICE_PICK;  // a cancelled cast still stowing: stay put
+        break;
+      }
       d.motion = Directive::Motion::GOTO;
       d.target = plan_.hole;
       d.depth = plan_.transit_depth;
@@ -272,8 +295,10 @@ Directive Executive::step(const ExecutiveInput& in) {
       }
       break;
     case S::PAUSED:
-      d.motion = Directive::Motion::STOP;
+      d.motion = resume_state_ == S::ICE_PICK ? Directive::Motion::ICE_PICK
+                                              : Directive::Motion::STOP;
       d.target = hold_position_;
+      d.depth = plan_.transit_depth;
       break;
     case S::HOLD:
       d.motion = Directive::Motion::ICE_PICK;

@@ -79,6 +79,9 @@ struct Directive {
   Eigen::Vector2d search_centre = Eigen::Vector2d::Zero();  // for DOCK_ASCEND: where to search
 };
 
+/// What became of a planned point.
+enum class PointOutcome { PLANNED, CAST, SKIPPED };
+
 struct Transition {
   double t;
   MissionStateId from, to;
@@ -103,6 +106,9 @@ class Executive {
   const std::string& reason() const { return reason_; }
   std::size_t pointIndex() const { return point_; }
   std::size_t casts() const { return casts_done_; }
+  std::size_t skipped() const;
+  PointOutcome outcome(std::size_t point) const;
+  double timeInState(double t) const { return t - entered_; }
   const std::vector<std::string>& notes() const { return notes_; }  // skipped points, faults
   /// Transitions since the last call (for the log and MissionState on every transition).
   std::vector<Transition> takeTransitions();
@@ -129,6 +135,7 @@ class Executive {
   Eigen::Vector2d last_position_ = Eigen::Vector2d::Zero();
   std::vector<std::string> notes_;
   std::vector<Transition> transitions_;
+  std::vector<PointOutcome> outcomes_;  // per planned point
 };
 
 }  // namespace endurance_mission
