@@ -4,7 +4,7 @@ SHELL := /bin/bash
 ROOT := $(CURDIR)
 JOBS ?= 2
 RVIZ ?= 0
-VIEW ?= overview
+VIEW ?= mission_overview
 RTF ?= 1.0
 FUZZ_SECONDS ?= 60
 
@@ -23,12 +23,13 @@ build: deps
 test: build
 	@bash scripts/run_tests.sh
 
-# The default simulated mission (launch/sim.launch): the lake, its instruments, the drivers, the
-# navigation filter, the controller and docking. RVIZ=1 opens rviz on VIEW (overview,
-# melt_hole_approach or profiling); RTF sets the real-time factor.
+# The default simulated profiling mission (launch/sim_mission.launch: the lake, its instruments,
+# the drivers, the navigation filter, the controller, the profiler, docking and the mission
+# executive flying config/missions/default.yaml), from deploy to docked. RVIZ=1 shows it live in
+# rviz/mission_overview.rviz (VIEW picks another), RTF sets the real-time factor (0: as fast as
+# the machine allows), MISSION another mission file. Writes and prints a run folder under runs/.
 run: build
-	@source scripts/env.sh && source devel/setup.bash && \
-	  roslaunch launch/sim.launch rviz:=$(if $(filter 1 true yes,$(RVIZ)),true,false) rviz_config:=$(VIEW) real_time_factor:=$(RTF)
+	@RVIZ=$(RVIZ) RTF=$(RTF) VIEW=$(VIEW) bash scripts/run_mission.sh
 
 # Benchmarks: every figure on its own line as `BENCH <name> <value> <unit>`. Never part of `make test`.
 bench: build

@@ -5,16 +5,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS endurance_common endurance_msgs geometry_msgs nav_msgs nodelet
-  roscpp std_msgs tf2 tf2_ros)
+find_package(catkin REQUIRED COMPONENTS actionlib endurance_common endurance_msgs geometry_msgs
+  nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS endurance_common endurance_msgs geometry_msgs nav_msgs nodelet roscpp std_msgs tf2
-    tf2_ros
+  CATKIN_DEPENDS actionlib endurance_common endurance_msgs geometry_msgs nav_msgs nodelet roscpp
+    sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
 
@@ -22,8 +22,11 @@ include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: thrust allocation, controller, vehicle model loader.
+# ROS-free core: thrust allocation, controller, vehicle model loader, the mission executive's state
+# machine, plan, ice-pick detector, energy model and guidance.
 add_library(${PROJECT_NAME}_core
+  src/directive_guidance.cpp
+  src/energy.cpp
   src/executive.cpp
   src/ice_pick.cpp
   src/mission_plan.cpp
@@ -34,7 +37,10 @@ add_library(${PROJECT_NAME}_core
 )
 target_link_libraries(${PROJECT_NAME}_core yaml-cpp)
 
-add_library(${PROJECT_NAME}_nodelets src/vehicle_controller_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelets
+  src/executive_nodelet.cpp
+  src/ice_pick_nodelet.cpp
+  src/vehicle_controller_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
@@ -64,6 +70,8 @@ foreach(dir config launch rviz)
   install(DIRECTORY ${target}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/mission_monitor
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_controller test/test_controller.cpp test/test_main.cpp
@@ -79,6 +87,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_executive ${PROJECT_NAME}_core)
   catkin_add_gtest(test_ice_pick test/test_ice_pick.cpp)
   target_link_libraries(test_ice_pick ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_energy test/test_energy.cpp test/test_main.cpp)
+  target_link_libraries(test_energy ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_directive_guidance test/test_directive_guidance.cpp
+    test/test_main.cpp)
+  target_link_libraries(test_directive_guidance ${PROJECT_NAME}_core)
 
   # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
   # with a valid start, an unknown key is warned about.

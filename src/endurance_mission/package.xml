@@ -17,6 +17,10 @@
   <depend>std_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>actionlib</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>robot_state_publisher</exec_depend>

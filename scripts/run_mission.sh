@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# `make run`: the default simulated profiling mission from deploy to docked, headless unless RVIZ=1.
+# Writes a run folder (runs/<UTC time>/): the bag of the field topics, the exported profiles (CSV +
+# CF NetCDF), the launch log and summary.json; prints its path. Ctrl-C ends the mission cleanly and
+# keeps everything recorded so far.
+set -u
+cd "$(dirname "$0")/.."
+source scripts/env.sh
+source devel/setup.bash
+rviz=${RVIZ:-0}; case "$rviz" in 1|true|yes) rviz=true;; *) rviz=false;; esac
+rtf=${RTF:-1.0}
+mission=${MISSION:-config/missions/default.yaml}
+[[ "$mission" = /* ]] || mission="$(pwd)/$mission"
+run_dir=${RUN_DIR:-runs/$(date -u +%Y%m%dT%H%M%SZ)}
+mkdir -p "$run_dir"
+run_dir=$(cd "$run_dir" && pwd)
+echo "run folder: $run_dir"
+export ROS_LOG_DIR="$run_dir/logs"
+port=${ROS_PORT:-11311}
+export ROS_MASTER_URI=http://127.0.0.1:$port
+setsid roslaunch -p "$port" launch/sim_mission.launch rviz:=$rviz rviz_config:="${VIEW:-mission_overview}" \
+  real_time_factor:="$rtf" \
+  mission_file:="$mission" > "$run_dir/launch.log" 2>&1 &
+launch_pid=$!
+# The field profile: what re-parses and re-navigates the mission, and what the mission decided.
+topics=(/raw/ahrs /raw/dvl /raw/depth_fwd /raw/depth_aft /raw/usbl /raw/altimeter /raw/sonde
+        /raw/spooler /imu/data /dvl/data /depth/fwd/pressure /depth/aft/pressure /usbl/fix
+        /sonde/sample /sonde/altimeter /spooler/state /spooler/command /nav/odom /nav/status
+        /mission/state /mission/ice_pick /cmd/velocity /cmd/velocity_checked /thrusters/command
+        /profile/goal /profile/result /profile/feedback /profile/binned /dock/goal /dock/result
+        /dock/feedback /light_target /diagnostics /rosout /tf /tf_static /sim/ground_truth
+        /sim/contacts)
+stop() {
+  [ -n "${bag_pid:-}" ] && kill -INT "$bag_pid" 2>/dev/null
+  [ -n "${bag_pid:-}" ] && wait "$bag_pid" 2>/dev/null
+  kill -INT -- -"$launch_pid" 2>/dev/null
+  for _ in $(seq 1 30); do kill -0 "$launch_pid" 2>/dev/null || break; sleep 0.5; done
+  kill -KILL -- -"$launch_pid" 2>/dev/null
+}
+trap 'echo "interrupted: saving what was recorded"; interrupted=1' INT TERM
+interrupted=0
+until rostopic list >/dev/null 2>&1; do sleep 0.5; kill -0 "$launch_pid" 2>/dev/null || break; done
+rosbag record -q --lz4 -O "$run_dir/mission.bag" "${topics[@]}" __name:=mission_record &
+bag_pid=$!
+rosrun endurance_mission mission_monitor --summary "$run_dir/summary.json" --timeout 300
+status=$?
+stop
+trap - INT TERM
+if ls "$run_dir"/mission.bag* >/dev/null 2>&1; then
+  bag=$(ls "$run_dir"/mission.bag | head -1)
+  rosrun endurance_sonde export_profiles --bag "$bag" --out "$run_dir/profiles" \
+    > "$run_dir/export.log" 2>&1 && echo "profiles: $run_dir/profiles ($(ls "$run_dir/profiles" | wc -l) files)"
+fi
+echo "run folder: $run_dir"
+exit $status
