@@ -10,8 +10,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
 # Header-only: params.h (ROS-free), ros_params.h (its parameter-server adaptor), yaml_params.h
-# (its YAML-file adaptor; users link yaml-cpp) and command_line.h (tools' options; users link
-# Boost.ProgramOptions).
+# (its YAML-file adaptor; users link yaml-cpp), command_line.h (tools' options; users link
+# Boost.ProgramOptions) and esri_grid.h (the ESRI ASCII grid reader of the lake's bathymetry,
+# ROS-free).
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS diagnostic_msgs roscpp
@@ -25,4 +26,5 @@ if(CATKIN_ENABLE_TESTING)
   # The ROS-free reader alone, no roscore.
   catkin_add_gtest(test_params test/test_params.cpp)
   target_link_libraries(test_params yaml-cpp ${Boost_LIBRARIES})
+  catkin_add_gtest(test_esri_grid test/test_esri_grid.cpp)
 endif()

@@ -1,136 +1,23 @@
 #include "endurance_sim/bathymetry_grid.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
+#include <utility>
 
+#include "endurance_common/esri_grid.h"
 #include "endurance_sim/config_error.h"
 
 namespace endurance_sim {
 
-namespace {
-
-// Largest credible lake depth and grid size: anything beyond is a corrupt file.
-constexpr double kMaxDepth = 2000.0;  // [m]
-constexpr int kMaxNodes = 4000;       // per side
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-}  // namespace
-
 BathymetryGrid BathymetryGrid::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ConfigError(path + ": cannot open bathymetry grid (expected an ESRI ASCII grid file)");
+  // endurance_common's reader, shared with the vehicle's survey map; its defaults are the
+  // simulator's limits (water depth in [0, 2000] m, at most 4000 nodes a side, NODATA is land).
+  try {
+    endurance_common::EsriGrid g = endurance_common::readEsriGrid(path);
+    return BathymetryGrid(g.ncols, g.nrows, g.x0, g.y0, g.cell, std::move(g.values));
+  } catch (const endurance_common::EsriGridError& e) {
+    throw ConfigError(e.what());
   }
-  const std::string expected_header =
-      "an ESRI ASCII grid header: ncols, nrows, xllcenter|xllcorner, yllcenter|yllcorner, "
-      "cellsize, [NODATA_value]";
-  std::map<std::string, double> header;
-  std::string line;
-  std::streampos data_start = in.tellg();
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string key;
-    ls >> key;
-    if (key.empty() || !std::isalpha(static_cast<unsigned char>(key[0]))) {
-      break;  // first data row
-    }
-    ++line_no;
-    double value = 0.0;
-    if (!(ls >> value)) {
-      throw ConfigError(path + ": header field '" + key + "' (line " + std::to_string(line_no) +
-                        "): expected a number after the key");
-    }
-    header[lower(key)] = value;
-    data_start = in.tellg();
-  }
-  auto need = [&](const std::string& key) {
-    auto it = header.find(key);
-    if (it == header.end()) {
-      throw ConfigError(path + ": header field '" + key + "' is missing; expected " +
-                        expected_header);
-    }
-    return it->second;
-  };
-  const double ncols_d = need("ncols");
-  const double nrows_d = need("nrows");
-  if (ncols_d != std::floor(ncols_d) || ncols_d < 2 || ncols_d > kMaxNodes ||
-      nrows_d != std::floor(nrows_d) || nrows_d < 2 || nrows_d > kMaxNodes) {
-    throw ConfigError(path + ": header fields 'ncols'/'nrows': expected integers in [2, " +
-                      std::to_string(kMaxNodes) + "]");
-  }
-  const int ncols = static_cast<int>(ncols_d);
-  const int nrows = static_cast<int>(nrows_d);
-  const double cell = need("cellsize");
-  if (!(cell > 0.0) || cell > 1000.0) {
-    throw ConfigError(path + ": header field 'cellsize': expected a number in (0, 1000] m");
-  }
-  double x0 = 0.0;
-  double y0 = 0.0;
-  if (header.count("xllcenter")) {
-    x0 = header["xllcenter"];
-  } else {
-    x0 = need("xllcorner") + 0.5 * cell;
-  }
-  if (header.count("yllcenter")) {
-    y0 = header["yllcenter"];
-  } else {
-    y0 = need("yllcorner") + 0.5 * cell;
-  }
-  const bool has_nodata = header.count("nodata_value") > 0;
-  const double nodata = has_nodata ? header["nodata_value"] : 0.0;
-
-  in.clear();
-  in.seekg(data_start);
-  std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(ncols) * nrows);
-  std::string token;
-  while (in >> token) {
-    double v = 0.0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(token, &used);
-      if (used != token.size()) {
-        throw std::invalid_argument(token);
-      }
-    } catch (const std::exception&) {
-      throw ConfigError(path + ": value " + std::to_string(values.size()) + " ('" + token +
-                        "'): expected a water depth in [0, " + std::to_string(kMaxDepth) +
-                        "] m or NODATA_value");
-    }
-    if (has_nodata && v == nodata) {
-      v = 0.0;
-    } else if (!std::isfinite(v) || v < 0.0 || v > kMaxDepth) {
-      const std::size_t i = values.size();
-      throw ConfigError(path + ": value at row " + std::to_string(i / ncols) + ", column " +
-                        std::to_string(i % ncols) + " (" + token +
-                        "): expected a water depth in [0, " + std::to_string(kMaxDepth) +
-                        "] m (positive down) or NODATA_value");
-    }
-    values.push_back(v);
-  }
-  const std::size_t expected_count = static_cast<std::size_t>(ncols) * nrows;
-  if (values.size() != expected_count) {
-    throw ConfigError(path + ": grid size mismatch: header says ncols " + std::to_string(ncols) +
-                      " x nrows " + std::to_string(nrows) + " = " + std::to_string(expected_count) +
-                      " values, the file has " + std::to_string(values.size()));
-  }
-  // ESRI order is north first; store south first so that row index grows with y.
-  std::vector<double> south_first(expected_count);
-  for (int r = 0; r < nrows; ++r) {
-    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(r) * ncols, ncols,
-                south_first.begin() + static_cast<std::ptrdiff_t>(nrows - 1 - r) * ncols);
-  }
-  return BathymetryGrid(ncols, nrows, x0, y0, cell, std::move(south_first));
 }
 
 BathymetryGrid::BathymetryGrid(int ncols, int nrows, double x0, double y0, double cell,

@@ -12,7 +12,9 @@ namespace endurance_sim {
 // interpolated bilinearly; NODATA and points outside the grid are land (depth 0).
 class BathymetryGrid {
  public:
-  // Throws ConfigError naming the file and the header field or value that is wrong.
+  // Reads the file with endurance_common's ESRI grid reader (endurance_common/esri_grid.h, the
+  // one reader of the stack). Throws ConfigError naming the file and the header field or value
+  // that is wrong.
   static BathymetryGrid load(const std::string& path);
 
   BathymetryGrid(int ncols, int nrows, double x0, double y0, double cell,
