@@ -23,13 +23,14 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: thrust allocation, controller, vehicle model loader, the mission executive's state
-# machine, plan, ice-pick detector, energy model and guidance.
+# machine, plan, survey map, ice-pick detector, energy model and guidance.
 add_library(${PROJECT_NAME}_core
   src/directive_guidance.cpp
   src/energy.cpp
   src/executive.cpp
   src/ice_pick.cpp
   src/mission_plan.cpp
+  src/survey_map.cpp
   src/thrust_allocator.cpp
   src/vehicle_config.cpp
   src/vehicle_controller.cpp
@@ -92,6 +93,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_directive_guidance test/test_directive_guidance.cpp
     test/test_main.cpp)
   target_link_libraries(test_directive_guidance ${PROJECT_NAME}_core)
+  # The survey map on synthetic grids and on the shipped lake (the simulator's world file).
+  catkin_add_gtest(test_survey_map test/test_survey_map.cpp)
+  target_compile_definitions(test_survey_map PRIVATE
+    ENDURANCE_WORLD_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/lake/west_lake_bonney.yaml")
+  target_link_libraries(test_survey_map ${PROJECT_NAME}_core)
 
   # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
   # with a valid start, an unknown key is warned about.
