@@ -26,7 +26,8 @@ ice_pick:
   # base_link resting against the ice: the ice's mean draft (3.2 m, config/lake) + the hull's
   # half-height (0.8 m, config/vehicle.yaml).
   contact_depth: 4.0         # [m]
-  contact_tolerance: 1.5     # [m] the underside's undulations and the draft's uncertainty
+  contact_tolerance: 0.6     # [m] the underside's undulations (+-0.26 m) and the draft's uncertainty
+  min_rise: 0.3              # [m] risen this far before a stop counts (a depth hold also "stops")
   stop_rate: 0.02            # [m/s] |depth rate| below it the rise has stopped
   contact_time: 2.0          # [s]
   settle_speed: 0.05         # [m/s] horizontal speed below it the vehicle is still

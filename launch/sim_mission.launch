@@ -3,7 +3,11 @@
        (launch/sim.launch: emulators speaking the real protocols to the vehicle's drivers, the
        navigation filter, the controller behind the setpoint watchdog, the profiler, docking) and
        the mission executive flying config/missions/default.yaml from the melt hole to the melt hole.
-       The vehicle starts floating in the hole, as it is lowered in on the vehicle. -->
+       The vehicle starts where the field team releases it: lowered through the melt hole below the
+       ice, on the hole's axis, at 8 m (it floats up at ~0.1 m/s while the stack starts; the Dock
+       DESCEND then centres on the light and sinks to the transit depth). Measured: released at the
+       surface of the hole (0.8-0.9 m), the light detector does not acquire the lamp 1.3 m above
+       the camera and the DESCEND aborts "light lost" after 3 s. -->
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="mission_overview"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -16,11 +20,15 @@
     <arg name="rviz_config" value="$(arg rviz_config)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sensors_file" value="$(arg sensors_file)"/>
-    <arg name="initial_position" value="[0.0, 0.0, -1.0]"/>
+    <arg name="initial_position" value="[0.0, 0.0, -8.0]"/>
     <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
   </include>
-  <!-- In the hole, base_link 1 m below the water line (the hull's top just under it). -->
-  <rosparam ns="lake_sim" param="initial_pose">{x: 0.0, y: 0.0, z: -1.0, yaw: 0.0}</rosparam>
+
+  <rosparam ns="lake_sim" param="initial_pose">{x: 0.0, y: 0.0, z: -8.0, yaw: 0.0}</rosparam>
+  <!-- The profiler's spooler_timeout (0.5 s, five missed polls) is a budget of wall-clock latency
+       through driver, socket and drive: at 3 x real time a cast failed "spooler state invalid" and
+       the winch then stalled (measured). Above real time it is scaled as in profiler_e2e.test. -->
+  <param if="$(eval float(real_time_factor) != 1.0)" name="profiler/spooler_timeout" value="1.0"/>
   <include file="$(dirname)/mission.launch">
     <arg name="mission_file" value="$(arg mission_file)"/>
     <arg name="auto_start" value="$(arg auto_start)"/>

@@ -29,6 +29,7 @@ void validate(const IcePickConfig& c) {
   const std::string error = endurance_common::firstViolation(
       {FieldCheck("contact_depth", c.contact_depth, 0.5, 50.0, "m"),
        FieldCheck("contact_tolerance", c.contact_tolerance, 0.1, 20.0, "m"),
+       FieldCheck("min_rise", c.min_rise, 0.0, 20.0, "m"),
        FieldCheck("stop_rate", c.stop_rate, 1e-3, 1.0, "m/s"),
        FieldCheck("contact_time", c.contact_time, 0.1, 60.0, "s"),
        FieldCheck("settle_speed", c.settle_speed, 1e-3, 1.0, "m/s"),
@@ -57,6 +58,7 @@ void IcePickDetector::start(double t) {
   last_t_ = t;
   stopped_since_ = still_since_ = -1.0;
   bump_ = false;
+  have_start_depth_ = false;
   enter(IcePickState::RISING, t, "vertical thrusters idle: floating up");
 }
 
@@ -74,6 +76,12 @@ IcePickState IcePickDetector::update(const IcePickInput& in) {
   // Horizontal speed unknown (no DVL lock): judged on the depth alone.
   const bool still = !std::isfinite(in.horizontal_speed) || in.horizontal_speed < c_.settle_speed;
   still_since_ = still ? (still_since_ < 0.0 ? in.t : still_since_) : -1.0;
+  if (!have_start_depth_) {
+    start_depth_ = in.depth;
+    have_start_depth_ = true;
+  }
+  const bool risen = start_depth_ - in.depth >= c_.min_rise ||
+                     in.depth <= c_.contact_depth;  // started at (or above) the ice already
   const bool at_ice = std::fabs(in.depth - c_.contact_depth) <= c_.contact_tolerance;
 
   std::ostringstream why;
@@ -81,7 +89,11 @@ IcePickState IcePickDetector::update(const IcePickInput& in) {
   switch (state_) {
     case IcePickState::RISING:
       if (stopped && in.t - stopped_since_ >= c_.contact_time) {
-        if (at_ice) {
+        if (at_ice && !risen) {
+          why << "stopped at " << in.depth << " m before rising " << c_.min_rise
+              << " m: not yet floating up";
+          reason_ = why.str();
+        } else if (at_ice) {
           why << "rise stopped at " << in.depth << " m (ice expected at " << c_.contact_depth
               << " +- " << c_.contact_tolerance << " m)"
               << (bump_ ? ", touch felt by the IMU" : "");

@@ -51,6 +51,7 @@ class IcePickNodelet : public nodelet::Nodelet {
     IcePickConfig c;
     c.contact_depth = p.number("contact_depth", c.contact_depth, 0.0, 100.0, "m");
     c.contact_tolerance = p.number("contact_tolerance", c.contact_tolerance, 0.05, 20.0, "m");
+    c.min_rise = p.number("min_rise", c.min_rise, 0.0, 20.0, "m");
     c.stop_rate = p.number("stop_rate", c.stop_rate, Range::aboveTo(0.0, 1.0), "m/s");
     c.contact_time = p.number("contact_time", c.contact_time, 0.0, 600.0, "s");
     c.settle_speed = p.number("settle_speed", c.settle_speed, Range::aboveTo(0.0, 1.0), "m/s");

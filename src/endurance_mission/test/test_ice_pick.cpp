@@ -98,3 +98,40 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// A vehicle that was holding its transit depth is "stopped" the moment its vertical thrusters go
+// idle: that is not the touch, even within the contact tolerance.
+TEST(IcePick, AStopBeforeAnyRiseIsNotTheTouch) {
+  endurance_mission::IcePickConfig c;
+  c.contact_depth = 4.0;
+  c.contact_tolerance = 1.5;  // wide enough to include the 5 m transit depth
+  c.min_rise = 0.3;
+  endurance_mission::IcePickDetector d(c);
+  d.start(0.0);
+  endurance_mission::IcePickInput in;
+  for (double t = 0.0; t <= 5.0; t += 0.1) {  // still at 5 m for 5 s
+    in.t = t;
+    in.depth = 5.0;
+    in.depth_rate = 0.0;
+    in.horizontal_speed = 0.0;
+    d.update(in);
+  }
+  EXPECT_EQ(d.state(), endurance_mission::IcePickState::RISING) << d.reason();
+  // Then it rises 1 m and stops at the ice: the touch.
+  double depth = 5.0;
+  double t = 5.0;
+  for (; depth > 4.0; t += 0.1) {
+    depth -= 0.01;
+    in.t = t;
+    in.depth = depth;
+    in.depth_rate = -0.1;
+    d.update(in);
+  }
+  for (double end = t + 3.0; t <= end; t += 0.1) {
+    in.t = t;
+    in.depth = depth;
+    in.depth_rate = 0.0;
+    d.update(in);
+  }
+  EXPECT_EQ(d.state(), endurance_mission::IcePickState::CONTACT) << d.reason();
+}

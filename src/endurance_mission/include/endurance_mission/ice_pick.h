@@ -17,7 +17,10 @@ const char* toString(IcePickState s);
 struct IcePickConfig {
   double contact_depth = 4.0;      // [m] depth of the vehicle's reference point resting against
                                    // the ice: mean draft + the reference's distance to the top
-  double contact_tolerance = 1.5;  // [m] the ice underside's undulations and the draft's error
+  double contact_tolerance = 0.6;  // [m] the ice underside's undulations and the draft's error
+  double min_rise = 0.3;           // [m] risen at least this far from the start before a stop
+                                   // counts as the touch (a vehicle that was holding depth is
+                                   // also "stopped" when its thrusters go idle)
   double stop_rate = 0.02;         // [m/s] |depth rate| below which the rise has stopped
   double contact_time = 2.0;       // [s] stopped this long near contact_depth: touching
   double settle_speed = 0.05;      // [m/s] horizontal speed below which the vehicle is still
@@ -60,6 +63,8 @@ class IcePickDetector {
   double stopped_since_ = -1.0;  // [s] start of the current run of |depth rate| < stop_rate
   double still_since_ = -1.0;    // [s] start of the current run of slow horizontal speed
   bool bump_ = false;
+  double start_depth_ = 0.0;  // [m] at the first update after start
+  bool have_start_depth_ = false;
 };
 
 }  // namespace endurance_mission
