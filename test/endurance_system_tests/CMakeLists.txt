@@ -70,6 +70,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(launch/launch_files.test)
   add_rostest(launch/sim_bringup.test)
   add_rostest(launch/sim_navigation.test)
+  # The whole profiling mission, unattended, to docked (~14 min of wall clock).
+  add_rostest(launch/mission_four_points.test)
   # Docking through the full vehicle dynamics: lake_sim, the vehicle controller, the simulated
   # camera, the light detector and the Dock action server.
   add_rostest(launch/dock_ascent_dynamics.test)
