@@ -9,6 +9,11 @@ find_package(catkin REQUIRED COMPONENTS actionlib endurance_common endurance_msg
   nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# The operator panel only: found apart, so that rviz and Qt stay out of ${catkin_LIBRARIES} and off
+# the vehicle's nodes.
+find_package(rviz REQUIRED)
+find_package(pluginlib REQUIRED)
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -52,7 +57,25 @@ add_executable(scripted_path src/scripted_path_node.cpp)
 target_link_libraries(scripted_path ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(scripted_path ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets frame_publisher scripted_path
+# The operator's rviz panel (endurance_mission/MissionPanel): what it shows and which requests it
+# offers (ROS-free, Qt-free, tested alone), and the panel itself.
+add_library(${PROJECT_NAME}_panel_core src/rviz/async_requests.cpp src/rviz/panel_view.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(${PROJECT_NAME}_panel_core Threads::Threads)
+add_library(${PROJECT_NAME}_rviz
+  include/${PROJECT_NAME}/rviz/mission_panel.h
+  src/rviz/mission_panel.cpp
+  src/rviz/trigger_call.cpp
+)
+set_target_properties(${PROJECT_NAME}_rviz PROPERTIES AUTOMOC ON)
+target_include_directories(${PROJECT_NAME}_rviz SYSTEM PRIVATE ${rviz_INCLUDE_DIRS}
+  ${pluginlib_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_rviz ${PROJECT_NAME}_panel_core ${rviz_LIBRARIES}
+  ${pluginlib_LIBRARIES} ${catkin_LIBRARIES} Qt5::Widgets)
+add_dependencies(${PROJECT_NAME}_rviz ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_panel_core
+  ${PROJECT_NAME}_rviz frame_publisher scripted_path
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -70,7 +93,7 @@ foreach(dir config launch rviz)
   #catkin_lint: ignore_once external_directory
   install(DIRECTORY ${target}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
-install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/mission_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -98,9 +121,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_survey_map PRIVATE
     ENDURANCE_WORLD_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/lake/west_lake_bonney.yaml")
   target_link_libraries(test_survey_map ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_panel_view test/test_panel_view.cpp)
+  target_link_libraries(test_panel_view ${PROJECT_NAME}_panel_core)
 
   # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
   # with a valid start, an unknown key is warned about.
   find_package(rostest REQUIRED)
   add_rostest(test/controller_bad_parameter.test)
+  # The operator panel's service call against a Trigger server that answers, and one that does not.
+  add_rostest_gtest(test_panel_trigger_call test/panel_trigger_call.test
+    test/test_panel_trigger_call.cpp)
+  target_link_libraries(test_panel_trigger_call ${PROJECT_NAME}_rviz ${catkin_LIBRARIES})
 endif()

@@ -15,6 +15,15 @@
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
+  <!-- the operator panel (library endurance_mission_rviz, an rviz plugin: nothing builds on it) -->
+  <build_depend>std_srvs</build_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <build_depend>rviz</build_depend>
+  <exec_depend>rviz</exec_depend>
+  <build_depend>pluginlib</build_depend>
+  <exec_depend>pluginlib</exec_depend>
+  <build_depend>qtbase5-dev</build_depend>
+  <exec_depend>libqt5-widgets</exec_depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>actionlib</depend>
@@ -31,5 +40,6 @@
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <rviz plugin="${prefix}/rviz_plugins.xml"/>
   </export>
 </package>
