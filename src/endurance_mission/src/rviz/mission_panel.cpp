@@ -109,7 +109,10 @@ MissionPanel::MissionPanel(QWidget* parent) : rviz::Panel(parent) {
   ice_pick_label_ = new QLabel;
   form->addRow("Ice-pick:", ice_pick_label_);
   notes_list_ = new QListWidget;
-  notes_list_->setMaximumHeight(90);
+  notes_list_->setWordWrap(true);
+  notes_list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  notes_list_->setMinimumHeight(50);
+  notes_list_->setMaximumHeight(110);
   form->addRow("Notes:", notes_list_);
   layout->addWidget(state_box_);
 
