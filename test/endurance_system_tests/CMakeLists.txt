@@ -52,7 +52,7 @@ install(TARGETS bench_nav_missions ${PROJECT_NAME}_harness
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_nav_trace.py
+catkin_install_python(PROGRAMS scripts/fake_mission_state.py scripts/plot_nav_trace.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -79,4 +79,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(launch/profiler_e2e.test)
   add_rostest(launch/overview_screenshot.test)
   add_rostest(launch/melt_hole_approach_screenshot.test)
+  # The operator's mission view with its Mission panel fed a live MissionState (no simulator).
+  add_rostest(launch/mission_panel_screenshot.test)
 endif()
