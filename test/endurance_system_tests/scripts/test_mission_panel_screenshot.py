@@ -92,15 +92,21 @@ class MissionPanelScreenshot(unittest.TestCase):
         displayed = Latest('/%s/mission_panel/displayed' % RVIZ_NAME, String)
         published = Latest('mission/state', MissionState)
 
-        display = ':%d' % (90 + os.getpid() % 100)
-        xvfb = subprocess.Popen(['Xvfb', display, '-screen', '0', '%dx%dx24' % (WIDTH, HEIGHT),
-                                 '-nolisten', 'tcp'], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL)
-        env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE='1')
+        # Xvfb picks a free display itself and writes its number to the pipe once it serves it
+        # (other tests and builds share the machine).
+        rfd, wfd = os.pipe()
+        xvfb = subprocess.Popen(['Xvfb', '-displayfd', str(wfd), '-screen', '0',
+                                 '%dx%dx24' % (WIDTH, HEIGHT), '-nolisten', 'tcp'],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                pass_fds=(wfd,))
+        os.close(wfd)
+        with os.fdopen(rfd) as f:
+            number = f.readline().strip()
+        self.assertTrue(number.isdigit(), 'Xvfb did not start')
+        env = dict(os.environ, DISPLAY=':' + number, LIBGL_ALWAYS_SOFTWARE='1')
         rviz = fake = None
         log = open(os.path.join(self.shot_dir, 'mission_overview_rviz.log'), 'w+')
         try:
-            time.sleep(1.5)
             rviz = subprocess.Popen(['rosrun', 'rviz', 'rviz', '-d', config,
                                      '__name:=' + RVIZ_NAME], env=env,
                                     stdout=log, stderr=subprocess.STDOUT)
