@@ -14,6 +14,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(rviz REQUIRED)
 find_package(pluginlib REQUIRED)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -60,7 +61,6 @@ add_dependencies(scripted_path ${catkin_EXPORTED_TARGETS})
 # The operator's rviz panel (endurance_mission/MissionPanel): what it shows and which requests it
 # offers (ROS-free, Qt-free, tested alone), and the panel itself.
 add_library(${PROJECT_NAME}_panel_core src/rviz/async_requests.cpp src/rviz/panel_view.cpp)
-find_package(Threads REQUIRED)
 target_link_libraries(${PROJECT_NAME}_panel_core Threads::Threads)
 add_library(${PROJECT_NAME}_rviz
   include/${PROJECT_NAME}/rviz/mission_panel.h
