@@ -117,7 +117,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp)
   target_link_libraries(test_directive_guidance ${PROJECT_NAME}_core)
   # The survey map on synthetic grids and on the shipped lake (the simulator's world file).
-  catkin_add_gtest(test_survey_map test/test_survey_map.cpp)
+  catkin_add_gtest(test_survey_map test/test_survey_map.cpp test/test_main.cpp)
   target_compile_definitions(test_survey_map PRIVATE
     ENDURANCE_WORLD_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/lake/west_lake_bonney.yaml")
   target_link_libraries(test_survey_map ${PROJECT_NAME}_core)
