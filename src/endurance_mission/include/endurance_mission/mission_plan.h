@@ -37,6 +37,8 @@ struct Envelope {
   double shore_keep_out = 30.0;     // [m] from the shore (water depth 0)
   double glacier_keep_out = 50.0;   // [m] from the glacier face
   double cast_clearance = 2.0;      // [m] of water beyond the ice draft and the target height
+  double hole_zone_radius = 15.0;   // [m] around the melt hole the depth floor does not apply
+                                    // (the descent and the ascent pass through the ice)
 };
 
 /// Energy of a plan: hotel load all the time, thrust power growing with the cube of the speed.
