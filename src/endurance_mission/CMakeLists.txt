@@ -29,13 +29,15 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: thrust allocation, controller, vehicle model loader, the mission executive's state
-# machine, plan, survey map, ice-pick detector, energy model and guidance.
+# machine, plan, survey map, envelope, setpoint watchdog, ice-pick detector, energy model and guidance.
 add_library(${PROJECT_NAME}_core
   src/directive_guidance.cpp
   src/energy.cpp
+  src/envelope_params.cpp
   src/executive.cpp
   src/ice_pick.cpp
   src/mission_plan.cpp
+  src/setpoint_watchdog.cpp
   src/survey_map.cpp
   src/thrust_allocator.cpp
   src/vehicle_config.cpp
@@ -123,6 +125,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_survey_map ${PROJECT_NAME}_core)
   catkin_add_gtest(test_panel_view test/test_panel_view.cpp)
   target_link_libraries(test_panel_view ${PROJECT_NAME}_panel_core)
+  # The setpoint watchdog's rules and the envelope of config/mission_envelope.yaml.
+  catkin_add_gtest(test_setpoint_watchdog test/test_setpoint_watchdog.cpp test/test_main.cpp)
+  target_compile_definitions(test_setpoint_watchdog PRIVATE
+    ENDURANCE_WORLD_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/lake/west_lake_bonney.yaml"
+    ENDURANCE_ENVELOPE_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../../config/mission_envelope.yaml")
+  target_link_libraries(test_setpoint_watchdog ${PROJECT_NAME}_core)
 
   # The controller nodelet with an out-of-range parameter: its loader exits non-zero naming it;
   # with a valid start, an unknown key is warned about.
