@@ -90,12 +90,10 @@ TEST_F(EsriGridTest, HeaderErrorsNameTheField) {
   EXPECT_NE(m.find("grid.asc"), std::string::npos) << m;
   EXPECT_NE(m.find("header field 'nrows' is missing"), std::string::npos) << m;
   m = errorOf("ncols 2.5\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize 10\n1 2\n1 2\n");
-  EXPECT_NE(m.find("'ncols' (line 1) = 2.5: expected an integer in [2, 4000]"),
-            std::string::npos)
+  EXPECT_NE(m.find("'ncols' (line 1) = 2.5: expected an integer in [2, 4000]"), std::string::npos)
       << m;
   m = errorOf("ncols 2\nnrows 2\nxllcenter 0\nyllcenter 0\ncellsize -1\n1 2\n1 2\n");
-  EXPECT_NE(m.find("'cellsize' (line 5) = -1: expected a number in (0, 1000] m"),
-            std::string::npos)
+  EXPECT_NE(m.find("'cellsize' (line 5) = -1: expected a number in (0, 1000] m"), std::string::npos)
       << m;
   m = errorOf("ncols 2\nnrows 2\nxllcenter west\nyllcenter 0\ncellsize 1\n1 2\n1 2\n");
   EXPECT_NE(m.find("'xllcenter' (line 3): expected a number after the key"), std::string::npos)

@@ -16,8 +16,8 @@ Envelope readEnvelope(endurance_common::ParamReader& params) {
   if (!(e.max_transit_depth > e.min_transit_depth)) {
     const std::string f = params.field("max_transit_depth");
     throw ParamError(f, f + " = " + endurance_common::formatNumber(e.max_transit_depth) +
-                            " m must be greater than " + params.field("min_transit_depth") +
-                            " = " + endurance_common::formatNumber(e.min_transit_depth) + " m");
+                            " m must be greater than " + params.field("min_transit_depth") + " = " +
+                            endurance_common::formatNumber(e.min_transit_depth) + " m");
   }
   e.max_transit_speed =
       params.number("max_transit_speed", e.max_transit_speed, Range::aboveTo(0.0, 2.0), "m/s");

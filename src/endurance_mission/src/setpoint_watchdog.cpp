@@ -63,8 +63,7 @@ std::string WatchdogVerdict::summary() const {
   return s;
 }
 
-SetpointWatchdog::SetpointWatchdog(std::shared_ptr<const LakeMap> map,
-                                   const WatchdogConfig& config)
+SetpointWatchdog::SetpointWatchdog(std::shared_ptr<const LakeMap> map, const WatchdogConfig& config)
     : map_(std::move(map)), config_(config) {
   if (!map_) throw std::invalid_argument("SetpointWatchdog: no lake map");
   config_.validate();
@@ -141,8 +140,7 @@ void SetpointWatchdog::applyKeepOuts(WatchdogSetpoint* sp, WatchdogVerdict* verd
         shore ? config_.envelope.shore_keep_out : config_.envelope.glacier_keep_out;
     std::string reason = std::string(distance < keep_out ? "inside" : "within the look-ahead of") +
                          " the " + fmt(keep_out) + " m keep-out from the " +
-                         (shore ? "shore" : "glacier face") + " (" + fmt(distance) +
-                         " m away): ";
+                         (shore ? "shore" : "glacier face") + " (" + fmt(distance) + " m away): ";
     if (n.squaredNorm() > 0.0 && toward < 0.0) {
       out -= toward * n;
       reason += "the " + fmt(-toward) + " m/s toward it removed";
@@ -156,8 +154,9 @@ void SetpointWatchdog::applyKeepOuts(WatchdogSetpoint* sp, WatchdogVerdict* verd
   if (!any) return;
   if (out.squaredNorm() > 0.0 && (closesOn(0, p, out) || closesOn(1, p, out))) {
     out.setZero();
-    verdict->reasons.back() += "; what remained still closed on a keep-out: horizontal motion "
-                               "removed";
+    verdict->reasons.back() +=
+        "; what remained still closed on a keep-out: horizontal motion "
+        "removed";
   }
   sp->surge = c * out.x() + s * out.y();
   sp->sway = -s * out.x() + c * out.y();
@@ -191,18 +190,17 @@ WatchdogVerdict SetpointWatchdog::check(const WatchdogSetpoint& in, double t) {
   if (in.depth_mode > WatchdogSetpoint::kDepthIdle ||
       in.heading_mode > WatchdogSetpoint::kHeadingHold) {
     sp = safeSetpoint();
-    note(WatchdogRule::kInvalidMode, "depth_mode " + std::to_string(in.depth_mode) +
-                                         " (allowed 0, 1, 2) / heading_mode " +
-                                         std::to_string(in.heading_mode) +
-                                         " (allowed 0, 1): the safe setpoint instead");
+    note(WatchdogRule::kInvalidMode,
+         "depth_mode " + std::to_string(in.depth_mode) + " (allowed 0, 1, 2) / heading_mode " +
+             std::to_string(in.heading_mode) + " (allowed 0, 1): the safe setpoint instead");
     return finish();
   }
   if (!odometryFresh(t)) {
     sp = safeSetpoint();
-    note(WatchdogRule::kStaleOdometry,
-         (have_odom_ ? "no odometry for " + fmt(odometryAge(t)) + " s"
-                     : std::string("no odometry yet")) +
-             " (timeout " + fmt(config_.odom_timeout) + " s): the safe setpoint instead");
+    note(WatchdogRule::kStaleOdometry, (have_odom_ ? "no odometry for " + fmt(odometryAge(t)) + " s"
+                                                   : std::string("no odometry yet")) +
+                                           " (timeout " + fmt(config_.odom_timeout) +
+                                           " s): the safe setpoint instead");
     return finish();
   }
 
@@ -226,10 +224,10 @@ WatchdogVerdict SetpointWatchdog::check(const WatchdogSetpoint& in, double t) {
   } else if (sp.depth_mode == WatchdogSetpoint::kDepthVelocity && sp.heave < 0.0) {
     const double ahead = depth_now - sp.heave * config_.lookahead;
     if (ahead > env.max_transit_depth) {
-      note(WatchdogRule::kHeaveCeiling,
-           "heave " + fmt(sp.heave) + " m/s at " + fmt(depth_now) + " m would pass " +
-               "max_transit_depth " + fmt(env.max_transit_depth) + " m within " +
-               fmt(config_.lookahead) + " s: heave 0");
+      note(WatchdogRule::kHeaveCeiling, "heave " + fmt(sp.heave) + " m/s at " + fmt(depth_now) +
+                                            " m would pass " + "max_transit_depth " +
+                                            fmt(env.max_transit_depth) + " m within " +
+                                            fmt(config_.lookahead) + " s: heave 0");
       sp.heave = 0.0;
     }
   }

@@ -117,8 +117,9 @@ std::string fmt(double v) { return endurance_common::formatNumber(v, 6); }
 SurveyMap SurveyMap::load(const std::string& world_file) {
   ParamReader r(endurance_common::loadYamlFile(world_file), world_file + ": ");
   const std::string grid_name =
-      r.requiredText("bathymetry/file", "an ESRI ASCII grid of water depth [m], relative to the "
-                                        "world file");
+      r.requiredText("bathymetry/file",
+                     "an ESRI ASCII grid of water depth [m], relative to the "
+                     "world file");
   const std::string grid_path = resolve(directoryOf(world_file), grid_name);
   endurance_common::EsriGrid grid;
   try {
@@ -152,8 +153,8 @@ SurveyMap SurveyMap::load(const std::string& world_file) {
       throw ParamError(field, field + " must be [x, y], two numbers in m");
     }
     for (int k = 0; k < 2; ++k) {
-      endurance_common::checkRange(field + "[" + std::to_string(k) + "]",
-                                   v.items()[k].asDouble(), -1.0e5, 1.0e5, "m");
+      endurance_common::checkRange(field + "[" + std::to_string(k) + "]", v.items()[k].asDouble(),
+                                   -1.0e5, 1.0e5, "m");
     }
     glacier.emplace_back(v.items()[0].asDouble(), v.items()[1].asDouble());
     if (i > 0 && (glacier[i] - glacier[i - 1]).norm() < 1e-3) {
@@ -165,14 +166,15 @@ SurveyMap SurveyMap::load(const std::string& world_file) {
     throw ParamError(r.field("melt_hole/centre"),
                      r.field("melt_hole/centre") + " = [" + fmt(hole.x()) + ", " + fmt(hole.y()) +
                          "] must lie inside the bathymetry grid in water deeper than the ice "
-                         "draft (" + fmt(draft) + " m); the water there is " +
-                         fmt(map.depthAt(hole)) + " m deep");
+                         "draft (" +
+                         fmt(draft) + " m); the water there is " + fmt(map.depthAt(hole)) +
+                         " m deep");
   }
   return map;
 }
 
-SurveyMap::SurveyMap(endurance_common::EsriGrid grid, const Eigen::Vector2d& hole,
-                     double ice_draft, std::vector<Eigen::Vector2d> glacier)
+SurveyMap::SurveyMap(endurance_common::EsriGrid grid, const Eigen::Vector2d& hole, double ice_draft,
+                     std::vector<Eigen::Vector2d> glacier)
     : grid_(std::move(grid)), hole_(hole), ice_draft_(ice_draft), glacier_(std::move(glacier)) {
   margin_ = marginTransform(grid_);
 }

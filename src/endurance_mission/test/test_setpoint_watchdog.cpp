@@ -195,7 +195,7 @@ TEST_F(Watchdog, HorizontalSpeedIsLimited) {
 }
 
 TEST_F(Watchdog, MotionTowardTheGlacierInsideTheKeepOutIsRemoved) {
-  at(-860.0, 0.0, 5.0, M_PI);  // 40 m from the face, facing west
+  at(-860.0, 0.0, 5.0, M_PI);                      // 40 m from the face, facing west
   WatchdogVerdict v = check(hold(5.0, 0.5, 0.2));  // west 0.5, south 0.2 (sway = left)
   ASSERT_TRUE(has(v, WatchdogRule::kGlacier)) << v.summary();
   EXPECT_NE(v.summary().find("inside the 50 m keep-out from the glacier face (40 m away)"),
@@ -221,7 +221,7 @@ TEST_F(Watchdog, MotionThatWouldEnterTheKeepOutWithinTheLookAheadIsRemoved) {
 }
 
 TEST_F(Watchdog, MotionTowardTheShoreInsideTheKeepOutIsRemoved) {
-  at(0.0, 480.0, 5.0, M_PI / 2);  // 20 m from the north shore, facing north
+  at(0.0, 480.0, 5.0, M_PI / 2);                   // 20 m from the north shore, facing north
   WatchdogVerdict v = check(hold(5.0, 0.3, 0.4));  // north 0.3, west 0.4
   ASSERT_TRUE(has(v, WatchdogRule::kShore)) << v.summary();
   EXPECT_NEAR(v.setpoint.surge, 0.0, 1e-9);
@@ -320,8 +320,10 @@ TEST(EnvelopeParams, ErrorsNameTheFieldAndTheRange) {
             "~max_transit_depth = 6 m must be greater than ~min_transit_depth = 8 m");
   EXPECT_EQ(envelopeError("{max_transit_speed: 3.0}"),
             "~max_transit_speed = 3 m/s outside (0, 2] m/s");
-  EXPECT_EQ(envelopeError("{shore_keep_out: 2000}"), "~shore_keep_out = 2000 m outside [0, 1000] m");
-  EXPECT_EQ(envelopeError("{glacier_keep_out: -5}"), "~glacier_keep_out = -5 m outside [0, 1000] m");
+  EXPECT_EQ(envelopeError("{shore_keep_out: 2000}"),
+            "~shore_keep_out = 2000 m outside [0, 1000] m");
+  EXPECT_EQ(envelopeError("{glacier_keep_out: -5}"),
+            "~glacier_keep_out = -5 m outside [0, 1000] m");
   EXPECT_EQ(envelopeError("{cast_clearance: 25}"), "~cast_clearance = 25 m outside [0, 20] m");
   EXPECT_EQ(envelopeError("{hole_zone_radius: 500}"),
             "~hole_zone_radius = 500 m outside [0, 200] m");

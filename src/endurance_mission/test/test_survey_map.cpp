@@ -120,11 +120,11 @@ TEST_F(SurveyMapFiles, DistanceTransformIsExactAtNodes) {
 
 TEST_F(SurveyMapFiles, MarginBetweenNodesAndOnLand) {
   // One dry column in the middle of a 9 x 5 grid (x 0..80, y 0..40): x = 40.
-  const SurveyMap m = mapOf({"....#....", "....#....", "....#....", "....#....", "....#...."},
-                            dir_);
+  const SurveyMap m =
+      mapOf({"....#....", "....#....", "....#....", "....#....", "....#...."}, dir_);
   EXPECT_NEAR(m.marginDistance({20.0, 20.0}), 20.0, 1e-9);  // 2 cells from the dry column
   EXPECT_NEAR(m.marginDistance({25.0, 20.0}), 15.0, 1e-9);  // bilinear between nodes
-  EXPECT_NEAR(m.marginDistance({0.0, 20.0}), 10.0, 1e-9);  // grid edge: the ring outside
+  EXPECT_NEAR(m.marginDistance({0.0, 20.0}), 10.0, 1e-9);   // grid edge: the ring outside
   EXPECT_DOUBLE_EQ(m.marginDistance({40.0, 20.0}), 0.0);    // on the dry node
   EXPECT_DOUBLE_EQ(m.marginDistance({-5.0, 20.0}), 0.0);    // off the map
   EXPECT_DOUBLE_EQ(m.depthAt({-5.0, 20.0}), 0.0);

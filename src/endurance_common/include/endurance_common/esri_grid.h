@@ -28,7 +28,10 @@ namespace endurance_common {
 class EsriGridError : public std::runtime_error {
  public:
   EsriGridError(std::string file, std::string field, int line, const std::string& message)
-      : std::runtime_error(message), file_(std::move(file)), field_(std::move(field)), line_(line) {}
+      : std::runtime_error(message),
+        file_(std::move(file)),
+        field_(std::move(field)),
+        line_(line) {}
   const std::string& file() const { return file_; }
   /// The header field ("ncols") or "value" / "values"; "" when the file cannot be opened.
   const std::string& field() const { return field_; }
@@ -43,14 +46,14 @@ class EsriGridError : public std::runtime_error {
 
 /// What the values of a grid may be.
 struct EsriGridLimits {
-  double min_value = 0.0;        // inclusive
-  double max_value = 2000.0;     // inclusive
+  double min_value = 0.0;              // inclusive
+  double max_value = 2000.0;           // inclusive
   std::string what = "a water depth";  // e.g. "a water depth", for errors
   std::string unit = "m";
   std::string note = " (positive down)";  // appended to the range in errors
-  double nodata_fill = 0.0;      // value given to NODATA nodes
-  int max_nodes = 4000;          // per side; beyond, the file is taken as corrupt
-  double max_cellsize = 1000.0;  // [map units]
+  double nodata_fill = 0.0;               // value given to NODATA nodes
+  int max_nodes = 4000;                   // per side; beyond, the file is taken as corrupt
+  double max_cellsize = 1000.0;           // [map units]
 };
 
 /// A grid as read: node values stored south first (row 0 = southernmost), so that the row index
@@ -63,7 +66,7 @@ struct EsriGrid {
   double cell = 0.0;  // node spacing
   bool has_nodata = false;
   double nodata = 0.0;
-  std::vector<double> values;  // ncols * nrows, south first; NODATA nodes hold nodata_fill
+  std::vector<double> values;   // ncols * nrows, south first; NODATA nodes hold nodata_fill
   std::vector<bool> is_nodata;  // per node, same order
 
   double node(int col, int row) const {
@@ -131,9 +134,9 @@ inline EsriGrid readEsriGrid(const std::string& path, const EsriGridLimits& limi
   auto need = [&](const std::string& key) {
     const auto it = header.find(key);
     if (it == header.end()) {
-      throw EsriGridError(path, key, 0,
-                          path + ": header field '" + key + "' is missing; expected " +
-                              expected_header);
+      throw EsriGridError(
+          path, key, 0,
+          path + ": header field '" + key + "' is missing; expected " + expected_header);
     }
     return it->second;
   };
@@ -142,11 +145,10 @@ inline EsriGrid readEsriGrid(const std::string& path, const EsriGridLimits& limi
   for (const char* key : {"ncols", "nrows"}) {
     const double n = header[key];
     if (n != std::floor(n) || n < 2 || n > limits.max_nodes) {
-      throw EsriGridError(path, key, header_line[key],
-                          path + ": header field '" + key + "' (line " +
-                              std::to_string(header_line[key]) + ") = " + num(n) +
-                              ": expected an integer in [2, " + std::to_string(limits.max_nodes) +
-                              "]");
+      throw EsriGridError(
+          path, key, header_line[key],
+          path + ": header field '" + key + "' (line " + std::to_string(header_line[key]) + ") = " +
+              num(n) + ": expected an integer in [2, " + std::to_string(limits.max_nodes) + "]");
     }
   }
   const int ncols = static_cast<int>(ncols_d);

@@ -83,8 +83,8 @@ struct WatchdogConfig {
 };
 
 struct WatchdogVerdict {
-  WatchdogSetpoint setpoint;  // what passes to the controller
-  std::vector<WatchdogRule> rules;  // the rules that changed it, in the order applied
+  WatchdogSetpoint setpoint;         // what passes to the controller
+  std::vector<WatchdogRule> rules;   // the rules that changed it, in the order applied
   std::vector<std::string> reasons;  // one per rule, e.g. "hold depth 20 m deeper than ..."
   bool changed() const { return !rules.empty(); }
   /// "rule: reason; rule: reason".
