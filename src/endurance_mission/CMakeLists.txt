@@ -29,7 +29,8 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: thrust allocation, controller, vehicle model loader, the mission executive's state
-# machine, plan, survey map, envelope, setpoint watchdog, ice-pick detector, energy model and guidance.
+# machine, plan, survey map, envelope, setpoint watchdog, ice-pick detector, energy model and
+# guidance.
 add_library(${PROJECT_NAME}_core
   src/directive_guidance.cpp
   src/energy.cpp

@@ -16,8 +16,6 @@
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <!-- the operator panel (library endurance_mission_rviz, an rviz plugin: nothing builds on it) -->
-  <build_depend>std_srvs</build_depend>
-  <exec_depend>std_srvs</exec_depend>
   <build_depend>rviz</build_depend>
   <exec_depend>rviz</exec_depend>
   <build_depend>pluginlib</build_depend>

@@ -4,16 +4,86 @@ surface: every transition of /mission/state carries a reason, the state is publi
 the mission ends DONE with every point cast (one Profile result SUCCEEDED per point, each with
 samples and a profile), and the simulator's contact truth shows no contact with the hole wall, the
 glacier or the bottom, and ice contacts only while the executive rests the vehicle against the ice
-(ICE_PICK, PROFILE) or docks it (DOCK)."""
+(ICE_PICK, PROFILE) or docks it (DOCK).
+
+With ~faults the same mission is flown with faults injected while it flies: DVL bubbles
+(dvl_bubbles) for 40 s in the first transit, USBL multipath (usbl_multipath) for 60 s in the
+second, the navigation filter's process killed with SIGKILL once in the third transit (a crash,
+not a clean unload: it respawns from its checkpoint), and altimeter dropouts (altimeter_dropout)
+throughout every cast. It must still end docked with every point cast."""
+import os
+import signal
 import threading
 import time
 import unittest
+from xmlrpc.client import ServerProxy
+
+import rosgraph
+import rosnode
 
 import rospy
 import rostest
 from endurance_msgs.msg import ContactState, MissionState, ProfileActionResult, ProfileResult
+from endurance_msgs.srv import SetFault
 
 ICE_STATES = ("ICE_PICK", "PROFILE", "DOCK", "DONE", "HOLD")
+
+
+def sigkill_node_process(node):
+    """SIGKILL the process of a ROS node (pid through its slave API's getPid)."""
+    uri = rosnode.get_api_uri(rosgraph.Master(rospy.get_name()), node)
+    code, msg, pid = ServerProxy(uri).getPid(rospy.get_name())
+    if code != 1:
+        raise RuntimeError("getPid of %s: %s" % (node, msg))
+    os.kill(pid, signal.SIGKILL)
+    return pid
+
+
+class FaultInjector:
+    """Switches the simulator's faults as the mission reaches its phases (sim time)."""
+
+    def __init__(self):
+        rospy.wait_for_service("sim/set_fault", 60.0)
+        self.set_fault = rospy.ServiceProxy("sim/set_fault", SetFault)
+        self.transits = 0
+        self.active = {}       # fault -> sim time to end it (None: until told)
+        self.killed = None
+        self.log = []
+
+    def switch(self, name, on, t):
+        r = self.set_fault(name, on)
+        if not r.success:
+            raise RuntimeError("sim/set_fault %s: %s" % (name, r.message))
+        self.log.append("%.0f s: %s %s" % (t, name, "on" if on else "off"))
+
+    def on_transition(self, to, t):
+        # Altimeter dropouts through every cast, off between them.
+        if to == "PROFILE" and "altimeter_dropout" not in self.active:
+            self.switch("altimeter_dropout", True, t)
+            self.active["altimeter_dropout"] = None
+        elif to != "PROFILE" and "altimeter_dropout" in self.active:
+            self.switch("altimeter_dropout", False, t)
+            del self.active["altimeter_dropout"]
+        if to == "TRANSIT":
+            self.transits += 1
+            if self.transits == 1:
+                self.switch("dvl_bubbles", True, t)
+                self.active["dvl_bubbles"] = t + 40.0
+            elif self.transits == 2:
+                self.switch("usbl_multipath", True, t)
+                self.active["usbl_multipath"] = t + 60.0
+            elif self.transits == 3 and self.killed is None:
+                self.killed = (t + 20.0, None)  # 20 s into the leg
+
+    def on_time(self, t):
+        for name, end in list(self.active.items()):
+            if end is not None and t >= end:
+                self.switch(name, False, t)
+                del self.active[name]
+        if self.killed is not None and self.killed[1] is None and t >= self.killed[0]:
+            pid = sigkill_node_process("/nav_filter")
+            self.killed = (self.killed[0], pid)
+            self.log.append("%.0f s: nav_filter (pid %d) killed with SIGKILL" % (t, pid))
 
 
 class MissionFourPoints(unittest.TestCase):
@@ -24,7 +94,10 @@ class MissionFourPoints(unittest.TestCase):
         self.results = []
         self.contacts = None
         self.ice_contacts_outside = []
+        self.wall_events = []     # (sim time, mission state) of each new non-ice contact
         self.current = None
+        self.faults = FaultInjector() if rospy.get_param("~faults", False) else None
+        self.pending = []  # transitions for the fault injector, outside the callback
         rospy.Subscriber("mission/state", MissionState, self.on_state, queue_size=100)
         rospy.Subscriber("profile/result", ProfileActionResult, self.on_result, queue_size=20)
         rospy.Subscriber("sim/contacts", ContactState, self.on_contacts, queue_size=20)
@@ -34,6 +107,7 @@ class MissionFourPoints(unittest.TestCase):
             if self.current is None or self.current.state != m.state:
                 self.transitions.append((self.current.state if self.current else "", m.state,
                                          m.reason))
+                self.pending.append((m.state, m.header.stamp.to_sec()))
             self.current = m
             self.states.append((m.header.stamp.to_sec(), m))
 
@@ -47,6 +121,12 @@ class MissionFourPoints(unittest.TestCase):
                     and self.current.state not in ICE_STATES
                     and self.current.state != "DESCEND_FROM_HOLE"):
                 self.ice_contacts_outside.append((m.header.stamp.to_sec(), self.current.state))
+            if self.contacts is not None and (
+                    m.hole_wall_contacts > self.contacts.hole_wall_contacts
+                    or m.bottom_contacts > self.contacts.bottom_contacts
+                    or m.glacier_contacts > self.contacts.glacier_contacts):
+                self.wall_events.append((round(m.header.stamp.to_sec(), 1),
+                                         self.current.state if self.current else ""))
             self.contacts = m
 
     def test_mission_to_docked(self):
@@ -56,14 +136,24 @@ class MissionFourPoints(unittest.TestCase):
         while time.time() < deadline and not rospy.is_shutdown():
             with self.lock:
                 m = self.current
-                if m is not None and (m.state in ("DONE", "ABORTED") or m.elapsed > timeout):
-                    break
-            time.sleep(1.0)
+                pending, self.pending = self.pending, []
+            if self.faults is not None:
+                for to, t in pending:
+                    self.faults.on_transition(to, t)
+                self.faults.on_time(rospy.get_time())
+            if m is not None and (m.state in ("DONE", "ABORTED") or m.elapsed > timeout):
+                break
+            time.sleep(0.5)
         time.sleep(2.0)
         with self.lock:
             m = self.current
             self.assertIsNotNone(m, "no mission/state")
             summary = "\n".join("%s -> %s: %s" % t for t in self.transitions)
+            if self.faults is not None:
+                summary += "\nfaults: " + "; ".join(self.faults.log)
+                self.assertIsNotNone(self.faults.killed and self.faults.killed[1],
+                                     "the filter was never killed: " + summary)
+                self.assertGreaterEqual(len(self.faults.log), 6, summary)
             self.assertEqual(m.state, "DONE", "mission ended %s (%s); transitions:\n%s\nnotes: %s"
                              % (m.state, m.reason, summary, list(m.notes)))
             for _, to, reason in self.transitions:
@@ -87,7 +177,8 @@ class MissionFourPoints(unittest.TestCase):
             # The simulator's truth: no contact but with the ice, and that only when intended.
             c = self.contacts
             self.assertIsNotNone(c, "no sim/contacts")
-            self.assertEqual(c.hole_wall_contacts, 0, "touched the melt-hole wall")
+            self.assertEqual(c.hole_wall_contacts, 0,
+                             "touched the melt-hole wall: %s" % self.wall_events)
             self.assertEqual(c.glacier_contacts, 0, "touched the glacier face")
             self.assertEqual(c.bottom_contacts, 0, "touched the bottom")
             self.assertEqual(self.ice_contacts_outside, [],
