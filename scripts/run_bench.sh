@@ -31,7 +31,7 @@ for exe in devel/lib/endurance_dock/bench_dock devel/lib/endurance_system_tests/
   devel/lib/endurance_system_tests/bench_nav_missions; do
   [ -x "$exe" ] || { echo "bench: $exe was not built" >&2; status=1; }
 done
-for script in test/bench/*.sh; do
+for script in test/bench/*.sh test/endurance_system_tests/bench/*.sh; do
   [ -f "$script" ] || continue
   bash "$script" || status=1
 done

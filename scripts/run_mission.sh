@@ -42,7 +42,9 @@ interrupted=0
 until rostopic list >/dev/null 2>&1; do sleep 0.5; kill -0 "$launch_pid" 2>/dev/null || break; done
 rosbag record -q --lz4 -O "$run_dir/mission.bag" "${topics[@]}" __name:=mission_record &
 bag_pid=$!
-rosrun endurance_mission mission_monitor --summary "$run_dir/summary.json" --timeout 300
+# INJECT (simulation, e.g. "dvl_bubbles:60:30"): a fault switched on at a time of the mission.
+inject=(); for f in ${INJECT:-}; do inject+=(--inject "$f"); done
+rosrun endurance_mission mission_monitor --summary "$run_dir/summary.json" --timeout 300 "${inject[@]}"
 status=$?
 stop
 trap - INT TERM

@@ -137,6 +137,8 @@ if(CATKIN_ENABLE_TESTING)
   # with a valid start, an unknown key is warned about.
   find_package(rostest REQUIRED)
   add_rostest(test/controller_bad_parameter.test)
+  # Each class of bad mission file refused by the executive with the field named.
+  add_rostest(test/executive_bad_mission.test)
   # The operator panel's service call against a Trigger server that answers, and one that does not.
   add_rostest_gtest(test_panel_trigger_call test/panel_trigger_call.test
     test/test_panel_trigger_call.cpp)

@@ -70,8 +70,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(launch/launch_files.test)
   add_rostest(launch/sim_bringup.test)
   add_rostest(launch/sim_navigation.test)
-  # The whole profiling mission, unattended, to docked (~14 min of wall clock).
-  add_rostest(launch/mission_four_points.test)
+  # The whole profiling mission, unattended, to docked, with faults injected while it flies
+  # (~14 min of wall clock). The same mission without faults (mission_four_points.test) is flown
+  # by `make bench` (mission_* figures).
+  add_rostest(launch/mission_four_points_faults.test)
   # Docking through the full vehicle dynamics: lake_sim, the vehicle controller, the simulated
   # camera, the light detector and the Dock action server.
   add_rostest(launch/dock_ascent_dynamics.test)

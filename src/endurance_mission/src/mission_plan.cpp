@@ -30,7 +30,7 @@ void rejectUnread(const ParamReader& r) {
     std::string list;
     for (const std::string& k : unknown) list += (list.empty() ? "" : ", ") + r.field(k);
     throw ParamError(r.field(unknown.front()),
-                     "unknown key" + std::string(unknown.size() > 1 ? "s " : " ") + list +
+                     list + ": unknown key" + std::string(unknown.size() > 1 ? "s" : "") +
                          " (allowed: name, transit/{depth, speed}, cast/{target_height, "
                          "bottom_images, bin_size}, points[i]/{x, y, cast}, grid/{spacing, "
                          "radius, max_points})");

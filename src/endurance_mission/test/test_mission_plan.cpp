@@ -87,7 +87,7 @@ TEST(MissionPlan, ListedPointsWithTheirCastOptionsAndTheEstimate) {
 
 TEST(MissionPlan, AnUnknownKeyIsRefusedWithItsName) {
   std::string e = errorOf(std::string(kTwoPoints) + "trnsit: {depth: 5.0}\n");
-  EXPECT_NE(e.find("unknown key m.yaml: trnsit/depth"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.yaml: trnsit/depth: unknown key"), std::string::npos) << e;
   e = errorOf("name: a\npoints:\n  - {x: 300.0, y: 0.0, z: 4.0}\n");
   EXPECT_NE(e.find("m.yaml: points[0].z"), std::string::npos) << e;
   e = errorOf("name: a\npoints:\n  - {x: 300.0, y: 0.0, cast: {target_heigth: 2}}\n");
