@@ -5,8 +5,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib endurance_common endurance_msgs geometry_msgs
-  nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib diagnostic_updater endurance_common
+  endurance_msgs geometry_msgs nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros
+  visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # The operator panel only: found apart, so that rviz and Qt stay out of ${catkin_LIBRARIES} and off
@@ -19,8 +20,8 @@ find_package(Threads REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib endurance_common endurance_msgs geometry_msgs nav_msgs nodelet roscpp
-    sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
+  CATKIN_DEPENDS actionlib diagnostic_updater endurance_common endurance_msgs geometry_msgs
+    nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
 
@@ -50,6 +51,7 @@ target_link_libraries(${PROJECT_NAME}_core yaml-cpp)
 add_library(${PROJECT_NAME}_nodelets
   src/executive_nodelet.cpp
   src/ice_pick_nodelet.cpp
+  src/setpoint_watchdog_nodelet.cpp
   src/vehicle_controller_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
@@ -143,4 +145,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_panel_trigger_call test/panel_trigger_call.test
     test/test_panel_trigger_call.cpp)
   target_link_libraries(test_panel_trigger_call ${PROJECT_NAME}_rviz ${catkin_LIBRARIES})
+  # The setpoint watchdog nodelet between a scripted setpoint stream and cmd/velocity_checked (no
+  # executive, no simulator), and its refusal of a bad parameter.
+  add_rostest(test/setpoint_watchdog.test)
 endif()

@@ -15,4 +15,10 @@
     <description>Decides from depth, its rate, horizontal speed and the IMU whether the vehicle
       floats up, touches or rests against the ice; publishes mission/ice_pick.</description>
   </class>
+  <class name="endurance_mission/SetpointWatchdog"
+         type="endurance_mission::SetpointWatchdogNodelet" base_class_type="nodelet::Nodelet">
+    <description>Checks every setpoint on cmd/velocity against the safety envelope
+      (config/mission_envelope.yaml), the survey map and the odometry, and passes it on
+      cmd/velocity_checked (the controller's input), changed only as far as a rule requires.</description>
+  </class>
 </library>

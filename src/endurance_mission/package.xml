@@ -3,13 +3,15 @@
   <name>endurance_mission</name>
   <version>0.1.0</version>
   <description>Vehicle description (URDF), static lake frames, and the low-level vehicle controller
-    (velocity setpoints to thrust allocation) of the ENDURANCE AUV; later the mission executive.</description>
+    (velocity setpoints to thrust allocation) of the ENDURANCE AUV, the survey map and the setpoint
+    watchdog that keeps every setpoint inside the safety envelope; later the mission executive.</description>
   <maintainer email="endurance-dev@example.org">ENDURANCE developers</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
+  <depend>diagnostic_updater</depend>
   <depend>endurance_common</depend>
   <depend>endurance_msgs</depend>
   <depend>nav_msgs</depend>
