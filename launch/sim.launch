@@ -66,8 +66,10 @@
     </node>
   </group>
 
+  <!-- The setpoint watchdog in front of the controller checks against the simulated lake's map. -->
   <include file="$(dirname)/controller.launch">
     <arg name="odom" value="$(eval 'nav/odom' if drivers else 'sim/ground_truth')"/>
+    <arg name="world_file" value="$(arg world_file)"/>
   </include>
 
   <!-- Vision docking (endurance_dock/launch/docking.launch's nodes in this manager): the simulator
