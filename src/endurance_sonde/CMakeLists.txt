@@ -41,10 +41,9 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: spool kinematics, S-curves, height estimator, binning, profiler state machine and
-# its safety detectors, the ice-pick decision.
+# its safety detectors.
 add_library(${PROJECT_NAME}_core
   src/height_estimator.cpp
-  src/ice_pick_detector.cpp
   src/profile_binner.cpp
   src/profiler.cpp
   src/s_curve.cpp
@@ -100,7 +99,6 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sonde_core
     test/test_height_estimator.cpp
-    test/test_ice_pick_detector.cpp
     test/test_main.cpp
     test/test_profile_binner.cpp
     test/test_profiler.cpp

@@ -11,13 +11,14 @@ map_frame: map                   # frame of the binned profile's cast position
 
 control_rate: 20.0               # [Hz] winch command rate
 spooler_timeout: 0.5             # [s] spooler state older than this stops the winch (FAULT_HOLD)
-odom_timeout: 1.0                # [s] odometry older than this = ice-pick lost
+odom_timeout: 1.0                # [s] odometry (nav/odom) or ice-pick state (mission/ice_pick)
+                                 # older than this = not ice-picked
 
-# Ice-pick confirmation (from nav/odom): still for ice_pick_stable_time before the descent
-ice_pick_max_vertical_speed: 0.03    # [m/s]
-ice_pick_max_horizontal_speed: 0.05  # [m/s]
+# Ice-pick confirmation: the mission's ice-pick state (mission/ice_pick) SETTLED for
+# ice_pick_stable_time before the descent; any other state or a stale one during the descent or at
+# the bottom retracts the sonde
 ice_pick_stable_time: 2.0            # [s]
-ice_pick_timeout: 120.0              # [s] give up if never stable
+ice_pick_timeout: 120.0              # [s] give up if not confirmed by then
 
 # Bottom prior: vehicle depth + dvl_depth_offset + DVL altitude (sigma prior_sigma), unless a
 # known bottom depth at the grid point is given (> 0)

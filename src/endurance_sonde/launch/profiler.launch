@@ -5,6 +5,8 @@
   <arg name="config" default="$(find endurance_sonde)/config/profiler.yaml"/>
   <arg name="odom" default="nav/odom"
        doc="vehicle odometry (nav/odom from the navigation filter; sim/ground_truth without one)"/>
+  <arg name="ice_pick" default="mission/ice_pick"
+       doc="the mission's ice-pick state (endurance_msgs/IcePickState); a cast needs it SETTLED"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)"
         args="manager" output="screen"/>
@@ -12,5 +14,6 @@
         args="load endurance_sonde/ProfilerNodelet $(arg manager)">
     <rosparam command="load" file="$(arg config)"/>
     <remap from="nav/odom" to="$(arg odom)"/>
+    <remap from="mission/ice_pick" to="$(arg ice_pick)"/>
   </node>
 </launch>

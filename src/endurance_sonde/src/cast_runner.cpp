@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace endurance_sonde {
+namespace {
+// The mission's ice-pick state as this harness stands in for it: SETTLED while the vehicle touches
+// the ice and its filtered depth rate is at most this, RISING otherwise.
+constexpr double kSettledDepthRate = 0.03;  // [m/s]
+}  // namespace
+
 CastScenario randomScenario(std::mt19937& rng, double water_column_min, double water_column_max) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
@@ -68,19 +74,24 @@ CastReport runCast(const CastScenario& sc, const ProfilerConfig& config) {
     if (now < next_spooler) continue;
     next_spooler += spooler_period;
 
-    // Navigation side: vehicle depth (filtered like the nav filter would), ice-pick flag, DVL.
+    // Navigation side: vehicle depth (filtered like the nav filter would), DVL; mission side: the
+    // ice-pick state.
     const double depth = plant.vehicleDepthReading();
     vehicle_depth_filtered += 0.2 * (depth - vehicle_depth_filtered);
     VehicleInput vehicle;
     vehicle.stamp = now;
     vehicle.valid = true;
-    vehicle.ice_picked = plant.icePicked();
     vehicle.depth = vehicle_depth_filtered;
     depth_rate +=
         0.05 * ((vehicle_depth_filtered - last_vehicle_depth) / spooler_period - depth_rate);
-    vehicle.depth_rate = depth_rate;
     last_vehicle_depth = vehicle_depth_filtered;
     profiler.updateVehicle(vehicle);
+    IcePickInput ice_pick;
+    ice_pick.stamp = now;
+    ice_pick.valid = true;
+    ice_pick.settled = plant.icePicked() && std::fabs(depth_rate) <= kSettledDepthRate;
+    ice_pick.state = ice_pick.settled ? "SETTLED" : "RISING";
+    profiler.updateIcePick(ice_pick);
 
     // Spooler driver: counts -> payout with its drum model; rate from the count difference.
     SpoolerInput spooler;

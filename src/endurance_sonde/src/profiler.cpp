@@ -125,7 +125,6 @@ std::string validateProfilerConfig(const ProfilerConfig& c) {
           {"dead_reckoning_speed", c.dead_reckoning_speed, 1e-3, c.limits.max_velocity},
           {"lost_timeout", c.lost_timeout, 0.0, 3600.0},
           {"ice_pick_stable_time", c.ice_pick_stable_time, 0.0, 600.0},
-          {"ice_pick_max_depth_rate", c.ice_pick_max_depth_rate, 1e-4, 10.0},
           {"ice_pick_timeout", c.ice_pick_timeout, 0.1, 3600.0},
           {"vehicle_timeout", c.vehicle_timeout, 0.01, 60.0},
           {"arrive_tolerance", c.arrive_tolerance, 1e-3, 1.0},
@@ -229,6 +228,7 @@ bool Profiler::startCast(const ProfileGoal& goal, double stamp, std::string* err
   start_stamp_ = stamp;
   phase_stamp_ = stamp;
   ice_pick_stable_.reset();
+  waiting_.clear();
   lost_estimate_.reset();
   stall_.reset();
   slack_.reset();
@@ -329,6 +329,8 @@ void Profiler::addSample(const SondeSampleData& sample) {
 }
 
 void Profiler::updateVehicle(const VehicleInput& vehicle) { vehicle_ = vehicle; }
+
+void Profiler::updateIcePick(const IcePickInput& ice_pick) { ice_pick_ = ice_pick; }
 
 void Profiler::beginRetract(Outcome outcome, const std::string& message) {
   pending_outcome_ = outcome;
@@ -441,8 +443,18 @@ void Profiler::checkVehicle(const SpoolerInput& s) {
   // The vehicle must stay on the ice while the sonde hangs under it; hauling in goes on regardless.
   const bool exempt = phase_ == Phase::RETRACTING || phase_ == Phase::MANUAL ||
                       phase_ == Phase::ASCENDING || phase_ == Phase::STOWING;
-  if (exempt || vehicleOnIcePick(vehicle_, s.stamp, config_.vehicle_timeout)) return;
-  beginRetract(Outcome::ABORTED_FAULT, "vehicle left the ice-pick (or its state is stale)");
+  if (exempt) return;
+  const VehicleCheck v =
+      checkVehicleOnIcePick(vehicle_, ice_pick_, s.stamp, config_.vehicle_timeout);
+  if (v.ok()) return;
+  std::string why;
+  if (v.status == VehicleStatus::NOT_SETTLED)
+    why = "vehicle left the ice-pick: ice-pick " + v.message;
+  else if (v.icePickProblem())
+    why = "ice-pick lost: " + v.message;
+  else
+    why = "vehicle depth lost: " + v.message;
+  beginRetract(Outcome::ABORTED_FAULT, why + "; retracting");
   resetTracker(s.payout, tracker_.state().velocity, tracker_.state().acceleration);
 }
 
@@ -521,7 +533,8 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
   have_stamp_ = true;
   last_stamp_ = t;
   spooler_ = spooler;
-  if (spooler.valid && vehicle_.valid)
+  // A stale vehicle depth is no depth reference for the spooler.
+  if (spooler.valid && vehicle_.valid && t - vehicle_.stamp <= config_.vehicle_timeout)
     estimator_.updatePayout(t, spooler.payout, vehicle_.depth + config_.spooler_depth_offset);
   const HeightEstimate est = estimator_.estimate(t);
 
@@ -559,18 +572,40 @@ SpoolCommandOut Profiler::step(const SpoolerInput& spooler) {
 SpoolCommandOut Profiler::stepIcePickCheck(const SpoolerInput& s, const HeightEstimate& est) {
   const double t = s.stamp;
   turn_note_.clear();
-  const bool stable = vehicleOnIcePick(vehicle_, t, config_.vehicle_timeout) &&
-                      std::fabs(vehicle_.depth_rate) <= config_.ice_pick_max_depth_rate;
+  const VehicleCheck vehicle =
+      checkVehicleOnIcePick(vehicle_, ice_pick_, t, config_.vehicle_timeout);
   // A winch that is not ready yet keeps the cast waiting (up to ice_pick_timeout).
-  const bool winch_ready = s.valid && !s.fault;
-  if (ice_pick_stable_.update(t, stable && winch_ready)) {
+  const std::string winch = spoolerProblem(s);
+  if (ice_pick_stable_.update(t, vehicle.ok() && winch.empty())) {
+    waiting_.clear();
     enterPhase(Phase::DESCENDING, t);
     resetTracker(s.payout);
     result_.start_depth = est.sonde_depth;
-  } else if (t - start_stamp_ > config_.ice_pick_timeout) {
-    finish(Outcome::ABORTED_FAULT,
-           winch_ready ? "ice-pick not confirmed stable within ice_pick_timeout"
-                       : "spooler not ready (stale or faulted) within ice_pick_timeout");
+    return SpoolCommandOut();
+  }
+  std::ostringstream os;
+  os.precision(3);
+  std::string abort;  // the result message should ice_pick_timeout be over
+  if (vehicle.icePickProblem()) {
+    os << "waiting for the ice-pick: " << vehicle.message;
+    abort = std::string("ice-pick not SETTLED within ice_pick_timeout: ") +
+            (vehicle.status == VehicleStatus::NOT_SETTLED ? "last " : "") + vehicle.message;
+  } else if (!vehicle.ok()) {
+    os << "waiting for the vehicle depth: " << vehicle.message;
+    abort = "vehicle depth not available within ice_pick_timeout: " + vehicle.message;
+  } else if (!winch.empty()) {
+    os << "waiting for the spooler: " << winch;
+    abort = "spooler not ready (stale or faulted) within ice_pick_timeout: " + winch;
+  } else {
+    os << "waiting for the ice-pick to stay SETTLED for ice_pick_stable_time ("
+       << config_.ice_pick_stable_time << " s): " << vehicle.message;
+    abort = "ice-pick not SETTLED for ice_pick_stable_time within ice_pick_timeout: last " +
+            vehicle.message;
+  }
+  waiting_ = os.str();
+  if (t - start_stamp_ > config_.ice_pick_timeout) {
+    waiting_.clear();
+    finish(Outcome::ABORTED_FAULT, abort);
   }
   return SpoolCommandOut();
 }
@@ -774,6 +809,7 @@ ProfilerFeedback Profiler::feedback() const {
   f.target_payout = target_payout_;
   f.tension = tension_.value();
   f.samples = binner_->samples().size();
+  if (phase_ == Phase::ICE_PICK_CHECK) f.waiting = waiting_;
   return f;
 }
 

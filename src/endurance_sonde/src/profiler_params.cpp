@@ -17,11 +17,6 @@ void ProfilerRos::loadParameters(endurance_common::ParamReader& params, Profiler
   control_rate_ = params.number("control_rate", control_rate_, 1.0, 200.0, "Hz");
   spooler_timeout_ = params.number("spooler_timeout", spooler_timeout_, 0.05, 10.0, "s");
   odom_timeout_ = params.number("odom_timeout", odom_timeout_, 0.05, 60.0, "s");
-  ice_pick_config_.max_vertical_speed = params.number(
-      "ice_pick_max_vertical_speed", ice_pick_config_.max_vertical_speed, 1e-3, 1.0, "m/s");
-  ice_pick_config_.max_horizontal_speed = params.number(
-      "ice_pick_max_horizontal_speed", ice_pick_config_.max_horizontal_speed, 1e-3, 1.0, "m/s");
-  ice_pick_config_.timeout = odom_timeout_;
   dvl_depth_offset_ = params.number("dvl_depth_offset", dvl_depth_offset_, -5.0, 5.0, "m");
   dvl_timeout_ = params.number("dvl_timeout", dvl_timeout_, 0.1, 600.0, "s");
   prior_sigma_ = params.number("prior_sigma", prior_sigma_, 0.01, 10.0, "m");
@@ -80,8 +75,7 @@ void ProfilerRos::loadParameters(endurance_common::ParamReader& params, Profiler
   d("altimeter_sigma", &c->estimator.altimeter_sigma);
   d("lock_timeout", &c->estimator.lock_timeout);
   d("max_height_sigma", &c->estimator.max_height_sigma);
-  c->ice_pick_max_depth_rate = ice_pick_config_.max_vertical_speed;
-  c->vehicle_timeout = odom_timeout_;
+  c->vehicle_timeout = odom_timeout_;  // for the odometry and the mission's ice-pick state
   const std::string error = validateProfilerConfig(*c);
   if (!error.empty()) throw std::invalid_argument("invalid parameter: " + error);
 }

@@ -57,7 +57,6 @@ ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
   ProfilerConfig config;
   loadParameters(params, &config);  // throws naming the parameter and its range
   profiler_ = std::make_unique<Profiler>(config);
-  ice_pick_ = IcePickDetector(ice_pick_config_);
   endurance_common::warnUnread(params, name_);
   publishFixedFrames();
   command_pub_ = nh.advertise<endurance_msgs::SpoolerCommand>("spooler/command", 10);
@@ -69,6 +68,7 @@ ProfilerRos::ProfilerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
   altimeter_sub_ = nh.subscribe("sonde/altimeter", 10, &ProfilerRos::altimeterCb, this);
   sample_sub_ = nh.subscribe("sonde/sample", 100, &ProfilerRos::sampleCb, this);
   odom_sub_ = nh.subscribe("nav/odom", 10, &ProfilerRos::odomCb, this);
+  ice_pick_sub_ = nh.subscribe("mission/ice_pick", 10, &ProfilerRos::icePickCb, this);
   dvl_sub_ = nh.subscribe("dvl/data", 10, &ProfilerRos::dvlCb, this);
   manual_srv_ = nh.advertiseService("profile/manual", &ProfilerRos::manualCb, this);
   timer_ = nh.createTimer(ros::Duration(1.0 / control_rate_), &ProfilerRos::timerCb, this);
@@ -149,19 +149,34 @@ void ProfilerRos::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_ = *msg;
   have_odom_ = true;
   odom_received_ = ros::Time::now();
-  const auto& v = msg->twist.twist.linear;  // body frame; level when ice-picked
-  VehicleMotion motion;
-  motion.stamp = odom_received_.toSec();
-  motion.depth_rate = -v.z;
-  motion.horizontal_speed = std::hypot(v.x, v.y);
-  ice_pick_.update(motion);
   VehicleInput vehicle;
-  vehicle.stamp = motion.stamp;
+  vehicle.stamp = odom_received_.toSec();
   vehicle.valid = std::isfinite(msg->pose.pose.position.z);
   vehicle.depth = -msg->pose.pose.position.z;  // map is ENU with z up at the water line
-  vehicle.depth_rate = motion.depth_rate;
-  vehicle.ice_picked = ice_pick_.decideAtAge(0.0).resting;
+  vehicle_ = vehicle;
   profiler_->updateVehicle(vehicle);
+}
+
+void ProfilerRos::icePickCb(const endurance_msgs::IcePickState::ConstPtr& msg) {
+  using S = endurance_msgs::IcePickState;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
+  IcePickInput in;
+  // Its age counts from when the mission decided it (the header stamp), or from its arrival when
+  // that is later or unset: a delayed state is as stale as a missing one.
+  in.stamp =
+      (msg->header.stamp.isZero() || msg->header.stamp > now ? now : msg->header.stamp).toSec();
+  in.valid = true;
+  in.settled = msg->state == S::SETTLED;
+  in.state = msg->state_name;
+  if (in.state.empty()) {
+    static const char* const kNames[] = {"IDLE", "RISING", "CONTACT", "SETTLED", "FAILED"};
+    in.state = msg->state <= S::FAILED ? kNames[msg->state]
+                                       : "state " + std::to_string(msg->state) + " (unknown)";
+  }
+  in.reason = msg->reason;
+  ice_pick_ = in;
+  profiler_->updateIcePick(in);
 }
 
 void ProfilerRos::dvlCb(const endurance_msgs::Dvl::ConstPtr& msg) {
@@ -194,12 +209,6 @@ SpoolCommandOut ProfilerRos::stepLocked(const ros::Time& now) {
                            ? std::string("never received")
                            : std::to_string((now - spooler_received_).toSec()) + " s old")
                    << ")");
-  }
-  if (ice_pick_.decideAtAge((now - odom_received_).toSec()).reason == IcePickReason::STALE) {
-    VehicleInput stale;
-    stale.stamp = odom_received_.toSec();
-    stale.valid = false;
-    profiler_->updateVehicle(stale);
   }
   const SpoolCommandOut cmd = profiler_->step(s);
   publishCommand(cmd, now);
@@ -361,7 +370,10 @@ void ProfilerRos::executeCast(const endurance_msgs::ProfileGoalConstPtr& goal) {
       stepLocked(now);
       const ProfilerFeedback f = profiler_->feedback();
       endurance_msgs::ProfileFeedback fb;
+      // The phase; while the cast waits before the descent, followed by what it waits for
+      // ("ICE_PICK_CHECK: waiting for the ice-pick: RISING (...)").
       fb.state = toString(f.phase);
+      if (!f.waiting.empty()) fb.state += ": " + f.waiting;
       fb.sonde_depth = f.estimate.sonde_depth;
       fb.height_above_bottom = f.estimate.state == EstimatorState::LOST ||
                                        f.estimate.state == EstimatorState::UNINITIALIZED
@@ -464,6 +476,9 @@ void ProfilerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no recent spooler state");
   else if (profiler_->active() && e.state == EstimatorState::LOST)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "height estimate lost");
+  else if (const std::string waiting = profiler_->feedback().waiting; !waiting.empty())
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   std::string(toString(phase)) + ": " + waiting);
   else
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, toString(phase));
   status.add("phase", toString(phase));
@@ -475,9 +490,15 @@ void ProfilerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("altimeter_rejected", e.rejected_returns);
   status.add("altimeter_dropouts", e.dropouts);
   status.add("stale_measurements", e.stale_measurements);
-  status.add("ice_pick", ice_pick_.decideAtAge((now - odom_received_).toSec()).message);
+  // The mission's ice-pick state as the profiler judges it now (stale, or a problem with the
+  // vehicle depth, named).
+  const VehicleCheck vehicle =
+      checkVehicleOnIcePick(vehicle_, ice_pick_, now.toSec(), odom_timeout_);
+  status.add("ice_pick", vehicle.message);
+  status.add("ice_picked", vehicle.ok() ? "yes" : "no");
   status.add("casts", cast_number_);
   status.add("last_outcome", toString(profiler_->result().outcome));
+  status.add("last_message", profiler_->result().message);
 }
 
 void ProfilerRos::timerCb(const ros::TimerEvent&) {

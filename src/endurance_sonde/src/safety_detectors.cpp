@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "endurance_sonde/profiler.h"
 
@@ -26,8 +27,38 @@ std::string spoolerProblem(const SpoolerInput& s) {
   return "";
 }
 
-bool vehicleOnIcePick(const VehicleInput& v, double t, double timeout) {
-  return v.valid && v.ice_picked && (t - v.stamp) <= timeout;
+std::string describeIcePick(const IcePickInput& ice_pick) {
+  const std::string state = ice_pick.state.empty() ? "(unnamed state)" : ice_pick.state;
+  return ice_pick.reason.empty() ? state : state + " (" + ice_pick.reason + ")";
+}
+
+VehicleCheck checkVehicleOnIcePick(const VehicleInput& v, const IcePickInput& ice_pick, double t,
+                                   double timeout) {
+  VehicleCheck c;
+  std::ostringstream os;
+  os.precision(3);
+  if (!ice_pick.valid) {
+    c.status = VehicleStatus::NO_ICE_PICK;
+    os << "no ice-pick state received";
+  } else if (t - ice_pick.stamp > timeout) {
+    c.status = VehicleStatus::ICE_PICK_STALE;
+    os << "ice-pick state " << t - ice_pick.stamp << " s old (timeout " << timeout << " s): last "
+       << describeIcePick(ice_pick);
+  } else if (!ice_pick.settled) {
+    c.status = VehicleStatus::NOT_SETTLED;
+    os << describeIcePick(ice_pick);
+  } else if (!v.valid) {
+    c.status = VehicleStatus::NO_DEPTH;
+    os << "no valid vehicle depth";
+  } else if (t - v.stamp > timeout) {
+    c.status = VehicleStatus::DEPTH_STALE;
+    os << "vehicle depth " << t - v.stamp << " s old (timeout " << timeout << " s)";
+  } else {
+    c.status = VehicleStatus::ICE_PICKED;
+    os << describeIcePick(ice_pick);
+  }
+  c.message = os.str();
+  return c;
 }
 
 double TensionFilter::update(double raw_tension, double dt) {

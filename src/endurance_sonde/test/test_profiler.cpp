@@ -20,7 +20,13 @@ struct SimpleCast {
   double rate = 0.0;           // [m/s]
   double t = 0.0;              // [s]
   bool altimeter_on = true;
+  // The mission's ice-pick state, one per tick while `ice_pick_publishing`: SETTLED while
+  // `ice_picked`, else `ice_pick_state` with `ice_pick_reason`.
   bool ice_picked = true;
+  bool ice_pick_publishing = true;
+  std::string ice_pick_state = "RISING";
+  std::string ice_pick_reason = "vertical thrusters idle: floating up";
+  bool vehicle_publishing = true;  // false: no new vehicle depth (it goes stale)
   bool spooler_fault = false;
   bool frozen = false;           // the drum does not move (snag)
   bool slack = false;            // no cable tension (sonde resting somewhere)
@@ -49,12 +55,22 @@ struct SimpleCast {
 
   void tick(double dt = 0.05) {
     t += dt;
-    VehicleInput v;
-    v.stamp = t;
-    v.valid = true;
-    v.ice_picked = ice_picked;
-    v.depth = vehicle_depth;
-    profiler->updateVehicle(v);
+    if (vehicle_publishing) {
+      VehicleInput v;
+      v.stamp = t;
+      v.valid = true;
+      v.depth = vehicle_depth;
+      profiler->updateVehicle(v);
+    }
+    if (ice_pick_publishing) {
+      IcePickInput ip;
+      ip.stamp = t;
+      ip.valid = true;
+      ip.settled = ice_picked;
+      ip.state = ice_picked ? "SETTLED" : ice_pick_state;
+      ip.reason = ice_picked ? "touching and still" : ice_pick_reason;
+      profiler->updateIcePick(ip);
+    }
     // 10 Hz sensors on every other tick.
     if (std::fmod(t + 1e-9, 0.1) < 0.05) {
       SondeSampleData s;
@@ -205,9 +221,43 @@ TEST(Profiler, WaitsForAStableIcePick) {
   sim.run(10.0);
   EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
   EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+  EXPECT_EQ(sim.profiler->feedback().waiting,
+            "waiting for the ice-pick: RISING (vertical thrusters idle: floating up)");
+  sim.ice_pick_state = "CONTACT";
+  sim.ice_pick_reason = "stopped rising at 4 m";
+  sim.tick();
+  EXPECT_EQ(sim.profiler->feedback().waiting,
+            "waiting for the ice-pick: CONTACT (stopped rising at 4 m)");
   sim.ice_picked = true;
-  sim.run(sim.config.ice_pick_stable_time + 1.0,
-          [&] { return sim.profiler->phase() == Phase::DESCENDING; });
+  const double settled_at = sim.t + 0.05;  // the next tick
+  sim.run(sim.config.ice_pick_stable_time + 1.0, [&] {
+    if (sim.profiler->phase() == Phase::ICE_PICK_CHECK) {
+      EXPECT_NE(sim.profiler->feedback().waiting.find("stay SETTLED for ice_pick_stable_time"),
+                std::string::npos)
+          << sim.profiler->feedback().waiting;
+    }
+    return sim.profiler->phase() == Phase::DESCENDING;
+  });
+  EXPECT_EQ(sim.profiler->phase(), Phase::DESCENDING);
+  // Not before ice_pick_stable_time of SETTLED.
+  EXPECT_GE(sim.t - settled_at, sim.config.ice_pick_stable_time - 1e-9);
+  EXPECT_EQ(sim.profiler->feedback().waiting, "");
+}
+
+TEST(Profiler, AnInterruptedSettledRestartsTheConfirmation) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  const double stable = sim.config.ice_pick_stable_time;
+  sim.run(0.75 * stable);
+  sim.ice_picked = false;
+  sim.ice_pick_state = "CONTACT";
+  sim.tick();
+  sim.ice_picked = true;
+  sim.run(0.75 * stable);  // 1.5 x stable_time since the start, but never stable_time in a row
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+  sim.run(stable, [&] { return sim.profiler->phase() == Phase::DESCENDING; });
   EXPECT_EQ(sim.profiler->phase(), Phase::DESCENDING);
 }
 
@@ -216,10 +266,74 @@ TEST(Profiler, IcePickTimeoutAborts) {
   sim.config.ice_pick_timeout = 5.0;
   sim.rebuild();
   sim.ice_picked = false;
+  sim.ice_pick_state = "CONTACT";
+  sim.ice_pick_reason = "stopped rising at 4 m, not yet still";
   ASSERT_TRUE(sim.start());
   sim.run(20.0);
   EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
-  EXPECT_NE(sim.profiler->result().message.find("ice-pick"), std::string::npos);
+  EXPECT_EQ(sim.profiler->result().message,
+            "ice-pick not SETTLED within ice_pick_timeout: last CONTACT (stopped rising at 4 m, "
+            "not yet still)");
+  EXPECT_NEAR(sim.profiler->result().duration, 5.0, 0.06);
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+}
+
+TEST(Profiler, NoIcePickStateWaitsThenAbortsNamingIt) {
+  SimpleCast sim;
+  sim.config.ice_pick_timeout = 5.0;
+  sim.rebuild();
+  sim.ice_pick_publishing = false;
+  ASSERT_TRUE(sim.start());
+  sim.run(1.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
+  EXPECT_EQ(sim.profiler->feedback().waiting,
+            "waiting for the ice-pick: no ice-pick state received");
+  sim.run(20.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_EQ(sim.profiler->result().message,
+            "ice-pick not SETTLED within ice_pick_timeout: no ice-pick state received");
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+}
+
+TEST(Profiler, AStaleSettledIsNotIcePicked) {
+  SimpleCast sim;
+  sim.config.ice_pick_timeout = 10.0;
+  sim.config.vehicle_timeout = 1.0;  // stale well before ice_pick_stable_time (2 s) is over
+  sim.rebuild();
+  sim.tick();  // one SETTLED, then nothing more
+  sim.ice_pick_publishing = false;
+  ASSERT_TRUE(sim.start());
+  sim.run(sim.config.vehicle_timeout + sim.config.ice_pick_stable_time + 1.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
+  const std::string waiting = sim.profiler->feedback().waiting;
+  EXPECT_EQ(waiting.rfind("waiting for the ice-pick: ice-pick state ", 0), 0u) << waiting;
+  EXPECT_NE(waiting.find("s old (timeout 1 s): last SETTLED (touching and still)"),
+            std::string::npos)
+      << waiting;
+  sim.run(20.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_EQ(sim.profiler->result().message.rfind(
+                "ice-pick not SETTLED within ice_pick_timeout: ice-pick state ", 0),
+            0u)
+      << sim.profiler->result().message;
+}
+
+TEST(Profiler, AStaleVehicleDepthWaits) {
+  SimpleCast sim;
+  sim.config.ice_pick_timeout = 5.0;
+  sim.rebuild();
+  sim.vehicle_publishing = false;  // never a vehicle depth
+  ASSERT_TRUE(sim.start());
+  sim.run(3.0);
+  EXPECT_EQ(sim.profiler->phase(), Phase::ICE_PICK_CHECK);
+  EXPECT_EQ(sim.profiler->feedback().waiting,
+            "waiting for the vehicle depth: no valid vehicle depth");
+  sim.run(20.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  EXPECT_EQ(sim.profiler->result().message,
+            "vehicle depth not available within ice_pick_timeout: no valid vehicle depth");
+  EXPECT_DOUBLE_EQ(sim.max_payout_seen, 0.0);
 }
 
 TEST(Profiler, PreemptMidCastRetracts) {
@@ -361,13 +475,69 @@ TEST(Profiler, SlackCableStopsDescentAndRetracts) {
 }
 
 TEST(Profiler, VehicleLeavingIcePickRetracts) {
+  for (const char* state : {"CONTACT", "RISING", "FAILED", "IDLE"}) {
+    SimpleCast sim;
+    sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+    ASSERT_TRUE(sim.start());
+    sim.run(200.0, [&] { return sim.payout > 4.0; });
+    ASSERT_EQ(sim.profiler->phase(), Phase::DESCENDING) << state;
+    sim.ice_picked = false;
+    sim.ice_pick_state = state;
+    sim.ice_pick_reason = "sinking at 0.08 m/s";
+    sim.tick();
+    EXPECT_EQ(sim.profiler->phase(), Phase::RETRACTING) << state;  // at once
+    sim.run(300.0);
+    EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT) << state;
+    EXPECT_EQ(sim.profiler->result().message,
+              std::string("vehicle left the ice-pick: ice-pick ") + state +
+                  " (sinking at 0.08 m/s); retracting; sonde stowed");
+    EXPECT_NEAR(sim.payout, 0.0, 0.03) << state;
+  }
+}
+
+TEST(Profiler, AStaleIcePickMidCastRetracts) {
   SimpleCast sim;
   sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
   ASSERT_TRUE(sim.start());
   sim.run(200.0, [&] { return sim.payout > 4.0; });
-  sim.ice_picked = false;
+  const double last_state = sim.t;
+  sim.ice_pick_publishing = false;
+  sim.run(10.0, [&] { return sim.profiler->phase() == Phase::RETRACTING; });
+  ASSERT_EQ(sim.profiler->phase(), Phase::RETRACTING);
+  // Stale once older than vehicle_timeout: at the first step after it.
+  EXPECT_GT(sim.t - last_state, sim.config.vehicle_timeout);
+  EXPECT_LE(sim.t - last_state, sim.config.vehicle_timeout + 0.05 + 1e-9);
   sim.run(300.0);
   EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  const std::string& m = sim.profiler->result().message;
+  EXPECT_EQ(m.rfind("ice-pick lost: ice-pick state ", 0), 0u) << m;
+  EXPECT_NE(m.find("last SETTLED (touching and still); retracting"), std::string::npos) << m;
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, AStaleVehicleDepthMidCastRetracts) {
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(200.0, [&] { return sim.payout > 4.0; });
+  sim.vehicle_publishing = false;
+  sim.run(300.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::ABORTED_FAULT);
+  const std::string& m = sim.profiler->result().message;
+  EXPECT_EQ(m.rfind("vehicle depth lost: vehicle depth ", 0), 0u) << m;
+  EXPECT_NEAR(sim.payout, 0.0, 0.03);
+}
+
+TEST(Profiler, TheAscentGoesOnWhenTheIcePickIsLost) {
+  // Hauling in is what the sonde needs when the vehicle moves: the ascent is not interrupted.
+  SimpleCast sim;
+  sim.profiler->setBottomPrior(0.0, 20.0, 0.5, BottomSource::DVL_ALTITUDE);
+  ASSERT_TRUE(sim.start());
+  sim.run(600.0, [&] { return sim.profiler->phase() == Phase::ASCENDING; });
+  ASSERT_EQ(sim.profiler->phase(), Phase::ASCENDING);
+  sim.ice_picked = false;
+  sim.run(600.0);
+  EXPECT_EQ(sim.profiler->result().outcome, Outcome::SUCCEEDED) << sim.profiler->result().message;
   EXPECT_NEAR(sim.payout, 0.0, 0.03);
 }
 

@@ -130,12 +130,35 @@ TEST(SafetyChecks, SpoolerVehicleAndCastTime) {
 
   VehicleInput v;
   v.stamp = 10.0;
-  EXPECT_FALSE(vehicleOnIcePick(v, 10.0, 2.0));
+  IcePickInput ip;
+  ip.stamp = 10.0;
+  auto check = [&](double t) { return checkVehicleOnIcePick(v, ip, t, 2.0); };
+  EXPECT_EQ(check(10.0).status, VehicleStatus::NO_ICE_PICK);
+  EXPECT_EQ(check(10.0).message, "no ice-pick state received");
+  ip.valid = true;
+  ip.state = "RISING";
+  ip.reason = "vertical thrusters idle: floating up";
+  EXPECT_EQ(check(10.0).status, VehicleStatus::NOT_SETTLED);
+  EXPECT_EQ(check(10.0).message, "RISING (vertical thrusters idle: floating up)");
+  EXPECT_TRUE(check(10.0).icePickProblem());
+  ip.settled = true;
+  ip.state = "SETTLED";
+  ip.reason = "";
+  EXPECT_EQ(check(10.0).status, VehicleStatus::NO_DEPTH);  // settled, but no vehicle depth
+  EXPECT_EQ(check(10.0).message, "no valid vehicle depth");
+  EXPECT_FALSE(check(10.0).icePickProblem());
   v.valid = true;
-  EXPECT_FALSE(vehicleOnIcePick(v, 10.0, 2.0));
-  v.ice_picked = true;
-  EXPECT_TRUE(vehicleOnIcePick(v, 12.0, 2.0));
-  EXPECT_FALSE(vehicleOnIcePick(v, 12.01, 2.0));  // stale
+  EXPECT_TRUE(check(12.0).ok());  // the timeout is inclusive
+  EXPECT_EQ(check(12.0).message, "SETTLED");
+  EXPECT_EQ(check(12.01).status, VehicleStatus::ICE_PICK_STALE);
+  EXPECT_EQ(check(12.5).message, "ice-pick state 2.5 s old (timeout 2 s): last SETTLED");
+  EXPECT_TRUE(check(12.5).icePickProblem());
+  ip.stamp = 11.0;  // a fresh ice-pick state, the vehicle depth stale
+  EXPECT_EQ(check(12.5).status, VehicleStatus::DEPTH_STALE);
+  EXPECT_EQ(check(12.5).message, "vehicle depth 2.5 s old (timeout 2 s)");
+  ip.state = "";
+  ip.settled = false;
+  EXPECT_EQ(describeIcePick(ip), "(unnamed state)");
 
   EXPECT_FALSE(castTimeExceeded(3600.0, 0.0, 3600.0));
   EXPECT_TRUE(castTimeExceeded(3600.5, 0.0, 3600.0));

@@ -1,6 +1,7 @@
 // ROS-free sonde profiler: the cast state machine, its safety checks, and manual moves.
 //
-// Sequence: ice-pick confirmed stable -> spool down smoothly -> stop at the target height above
+// Sequence: ice-pick confirmed (the mission's ice-pick state SETTLED for ice_pick_stable_time) ->
+// spool down smoothly -> stop at the target height above
 // the bottom -> (LED on, pictures while rising `imaging_rise`) -> spool up and stow.
 // Safety in every moving phase: a hard payout limit against the estimated bottom (minus a margin
 // that grows with the estimate's sigma), the cable reserve and the goal's max payout; a stall /
@@ -76,10 +77,10 @@ struct ProfilerConfig {
   double clearance_sigmas = 3.0;           // [-] plus this many height sigmas
   double dead_reckoning_speed = 0.1;       // [m/s] descent speed without altimeter lock
   double lost_timeout = 10.0;              // [s] estimate lost this long -> abort and retract
-  double ice_pick_stable_time = 2.0;       // [s] ice-picked and still this long before descent
-  double ice_pick_max_depth_rate = 0.03;   // [m/s]
-  double ice_pick_timeout = 120.0;         // [s]
-  double vehicle_timeout = 2.0;            // [s] vehicle state older than this = lost ice-pick
+  double ice_pick_stable_time = 2.0;       // [s] ice-pick SETTLED this long before the descent
+  double ice_pick_timeout = 120.0;         // [s] not confirmed by then: the cast is aborted
+  double vehicle_timeout = 2.0;            // [s] an ice-pick state or vehicle depth older than
+                                           // this is stale: not ice-picked
   double arrive_tolerance = 0.03;          // [m]
   double settle_time = 1.0;                // [s] hold at the target before turning around
   double imaging_rise = 1.0;               // [m]
@@ -124,12 +125,22 @@ struct SpoolerInput {
   double following_error = 0.0;  // [m] drive's own, 0 if not available
 };
 
+// The vehicle's depth (the navigation's), the reference of the spooler's depth.
 struct VehicleInput {
-  double stamp = 0.0;  // [s]
+  double stamp = 0.0;  // [s] when it was measured or received
   bool valid = false;
-  bool ice_picked = false;
-  double depth = 0.0;       // [m] vehicle depth reference, positive down
-  double depth_rate = 0.0;  // [m/s]
+  double depth = 0.0;  // [m] vehicle depth reference, positive down
+};
+
+// The mission's ice-pick decision (endurance_msgs/IcePickState): the one judge of whether the
+// vehicle rests against the ice. The profiler only casts while the latest one is SETTLED and no
+// older than vehicle_timeout.
+struct IcePickInput {
+  double stamp = 0.0;    // [s] when it was decided or received
+  bool valid = false;    // false: none received yet
+  bool settled = false;  // state SETTLED
+  std::string state;     // the state's name (IDLE, RISING, CONTACT, SETTLED, FAILED)
+  std::string reason;    // the mission's reason for it
 };
 
 struct SpoolCommandOut {
@@ -148,6 +159,9 @@ struct ProfilerFeedback {
   double target_payout = 0.0;     // [m] where the current move ends
   double tension = 0.0;           // [N] estimated from the current
   size_t samples = 0;
+  // What the cast waits for before the descent (ICE_PICK_CHECK), "" otherwise; e.g. "waiting for
+  // the ice-pick: RISING (vertical thrusters idle: floating up)".
+  std::string waiting;
 };
 
 struct ProfileResult {
@@ -191,6 +205,7 @@ class Profiler {
   void addAltimeter(double stamp, double range, bool valid);
   void addSample(const SondeSampleData& sample);
   void updateVehicle(const VehicleInput& vehicle);
+  void updateIcePick(const IcePickInput& ice_pick);
   // Runs the state machine at the spooler state rate and returns the winch command.
   SpoolCommandOut step(const SpoolerInput& spooler);
 
@@ -266,6 +281,7 @@ class Profiler {
   Phase phase_ = Phase::IDLE;
   ProfileResult result_;
   VehicleInput vehicle_;
+  IcePickInput ice_pick_;
   SpoolerInput spooler_;
   bool have_prior_ = false;
   double prior_depth_ = 0.0, prior_sigma_ = 0.0;
@@ -274,7 +290,8 @@ class Profiler {
   bool have_stamp_ = false;
   double start_stamp_ = 0.0;
   double phase_stamp_ = 0.0;     // when the current phase began
-  Persistence ice_pick_stable_;  // ice-picked, still and the winch ready for ice_pick_stable_time
+  Persistence ice_pick_stable_;  // ice-picked and the winch ready for ice_pick_stable_time
+  std::string waiting_;          // what ICE_PICK_CHECK waits for (feedback)
   LostEstimateDetector lost_estimate_;
   StallDetector stall_;
   SlackDetector slack_;

@@ -1,13 +1,15 @@
 // ROS wrapper of the profiler: the endurance_msgs/Profile action server, the manual-mode service,
 // the winch command, the binned profile, sonde_link in tf and the cable marker. All decisions are
-// made by the ROS-free core (the Profiler, and the IcePickDetector fed from nav/odom); this class
-// only converts messages and keeps time. Parameters are read in profiler_params.cpp, tf and markers
+// made by the ROS-free core (the Profiler); whether the vehicle rests against the ice is the
+// mission's decision (mission/ice_pick), taken as it comes. This class only converts messages and
+// keeps time. Parameters are read in profiler_params.cpp, tf and markers
 // are published from profiler_markers.cpp.
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <endurance_msgs/Dvl.h>
+#include <endurance_msgs/IcePickState.h>
 #include <endurance_msgs/ProfileAction.h>
 #include <endurance_msgs/SondeSample.h>
 #include <endurance_msgs/SpoolManual.h>
@@ -24,7 +26,6 @@
 #include <string>
 
 #include "endurance_common/params.h"
-#include "endurance_sonde/ice_pick_detector.h"
 #include "endurance_sonde/profiler.h"
 
 namespace endurance_sonde {
@@ -52,6 +53,7 @@ class ProfilerRos {
   void altimeterCb(const sensor_msgs::Range::ConstPtr& msg);
   void sampleCb(const endurance_msgs::SondeSample::ConstPtr& msg);
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void icePickCb(const endurance_msgs::IcePickState::ConstPtr& msg);
   void dvlCb(const endurance_msgs::Dvl::ConstPtr& msg);
   void timerCb(const ros::TimerEvent& event);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -83,8 +85,7 @@ class ProfilerRos {
   std::string map_frame_ = "map";
   double control_rate_ = 20.0;        // [Hz]
   double spooler_timeout_ = 0.5;      // [s]
-  double odom_timeout_ = 1.0;         // [s]
-  IcePickConfig ice_pick_config_;     // ice_pick_max_{vertical,horizontal}_speed, odom_timeout
+  double odom_timeout_ = 1.0;         // [s] odometry or ice-pick state older: not ice-picked
   double dvl_depth_offset_ = 0.0;     // [m] DVL transducer below the vehicle depth reference
   double dvl_timeout_ = 5.0;          // [s] older altitudes are not used as a prior
   double prior_sigma_ = 0.5;          // [m]
@@ -98,7 +99,8 @@ class ProfilerRos {
   bool have_odom_ = false;
   ros::Time odom_received_;
   nav_msgs::Odometry odom_;
-  IcePickDetector ice_pick_;  // fed from nav/odom
+  VehicleInput vehicle_;   // the latest nav/odom, as given to the profiler
+  IcePickInput ice_pick_;  // the latest mission/ice_pick, as given to the profiler
   bool have_dvl_ = false;
   ros::Time dvl_received_;
   double dvl_altitude_ = 0.0;
@@ -122,6 +124,7 @@ class ProfilerRos {
   ros::Subscriber altimeter_sub_;
   ros::Subscriber sample_sub_;
   ros::Subscriber odom_sub_;
+  ros::Subscriber ice_pick_sub_;
   ros::Subscriber dvl_sub_;
   ros::ServiceServer manual_srv_;
   ros::Timer timer_;

@@ -10,6 +10,7 @@
 #include "endurance_sonde/height_estimator.h"
 
 namespace endurance_sonde {
+struct IcePickInput;
 struct SpoolerInput;
 struct VehicleInput;
 
@@ -32,9 +33,32 @@ class Persistence {
 // reported by the caller as valid = false).
 std::string spoolerProblem(const SpoolerInput& spooler);
 
-// The vehicle still rests against the ice and its state is no older than `timeout` [s]: the sonde
-// may hang under it.
-bool vehicleOnIcePick(const VehicleInput& vehicle, double t, double timeout);
+// May the sonde hang under the vehicle? Only while the mission's latest ice-pick state is SETTLED
+// and no older than `timeout` [s], and the vehicle depth (the spooler's depth reference) is valid
+// and no older than `timeout` either. Checked in this order; the first that fails is the status.
+enum class VehicleStatus {
+  ICE_PICKED,
+  NO_ICE_PICK,     // no ice-pick state received
+  ICE_PICK_STALE,  // the latest is older than the timeout
+  NOT_SETTLED,     // the latest is another state than SETTLED
+  NO_DEPTH,        // no valid vehicle depth
+  DEPTH_STALE,     // the latest vehicle depth is older than the timeout
+};
+struct VehicleCheck {
+  VehicleStatus status = VehicleStatus::NO_ICE_PICK;
+  // The status in words with the ice-pick's state and reason: "RISING (vertical thrusters idle:
+  // floating up)", "ice-pick state 1.5 s old (timeout 1 s): last SETTLED (...)", ...
+  std::string message;
+  bool ok() const { return status == VehicleStatus::ICE_PICKED; }
+  bool icePickProblem() const {
+    return status == VehicleStatus::NO_ICE_PICK || status == VehicleStatus::ICE_PICK_STALE ||
+           status == VehicleStatus::NOT_SETTLED;
+  }
+};
+VehicleCheck checkVehicleOnIcePick(const VehicleInput& vehicle, const IcePickInput& ice_pick,
+                                   double t, double timeout);
+// "STATE (reason)", or "STATE" without a reason.
+std::string describeIcePick(const IcePickInput& ice_pick);
 
 // Cable tension from the motor current, low-pass filtered (first order, `filter_time` [s]; 0 = no
 // filtering). The first value after a reset is taken as it is.
