@@ -1,14 +1,34 @@
 #!/usr/bin/env python3
-"""Minimal stand-in for the spooler, sonde, altimeter, navigation and DVL drivers, for the profiler
-node test: integrates the winch command into a payout (first-order lag), hangs the sonde straight
-below the ice-picked vehicle, and publishes what the drivers would."""
+"""Minimal stand-in for the spooler, sonde, altimeter, navigation and DVL drivers and for the
+mission's ice-pick state, for the profiler node test: integrates the winch command into a payout
+(first-order lag), hangs the sonde straight below the vehicle, and publishes what the drivers and
+the mission would.
+
+The vehicle's ice-pick is commanded on `fake/vehicle` (std_msgs/String, latched by the test):
+  resting  SETTLED on mission/ice_pick (the default)
+  rising   RISING (not resting: floating up)
+  contact  CONTACT (touching the ice, not yet still)
+  silent   no mission/ice_pick at all (nav/odom goes on)
+  late     SETTLED, but stamped `late_age` seconds in the past
+mission/ice_pick is published with nav/odom, at 20 Hz."""
 import math
 
 import rospy
-from endurance_msgs.msg import Dvl, SondeSample, SpoolerCommand, SpoolerState
+from endurance_msgs.msg import Dvl, IcePickState, SondeSample, SpoolerCommand, SpoolerState
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Range
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, String
+
+# mode -> (state, reason)
+ICE_PICK = {
+    "resting": (IcePickState.SETTLED, "touching the ice and still for 5 s"),
+    "late": (IcePickState.SETTLED, "touching the ice and still for 5 s"),
+    "rising": (IcePickState.RISING, "vertical thrusters idle: floating up"),
+    "contact": (IcePickState.CONTACT, "stopped rising at the ice's draft, not yet still"),
+}
+STATE_NAMES = {IcePickState.IDLE: "IDLE", IcePickState.RISING: "RISING",
+               IcePickState.CONTACT: "CONTACT", IcePickState.SETTLED: "SETTLED",
+               IcePickState.FAILED: "FAILED"}
 
 
 class FakePlant:
@@ -19,6 +39,9 @@ class FakePlant:
         self.spooler_offset = rospy.get_param("~spooler_offset", 0.8)
         self.dvl_offset = rospy.get_param("~dvl_offset", 0.86)
         self.altimeter_offset = rospy.get_param("~altimeter_offset", 0.3)
+        self.late_age = rospy.get_param("~late_age", 3.0)  # [s]
+        self.vehicle = "resting"
+        self.state_since = rospy.Time.now()
         self.payout = 0.0
         self.rate = 0.0
         self.command_rate = 0.0
@@ -27,15 +50,40 @@ class FakePlant:
         self.alt_pub = rospy.Publisher("sonde/altimeter", Range, queue_size=10)
         self.sample_pub = rospy.Publisher("sonde/sample", SondeSample, queue_size=10)
         self.odom_pub = rospy.Publisher("nav/odom", Odometry, queue_size=10)
+        self.ice_pick_pub = rospy.Publisher("mission/ice_pick", IcePickState, queue_size=10)
         self.dvl_pub = rospy.Publisher("dvl/data", Dvl, queue_size=10)
         self.truth_pub = rospy.Publisher("fake/payout", Float64, queue_size=10)
         rospy.Subscriber("spooler/command", SpoolerCommand, self.on_command)
+        rospy.Subscriber("fake/vehicle", String, self.on_vehicle)
         self.last = rospy.get_time()
         rospy.Timer(rospy.Duration(0.05), self.on_state)
         rospy.Timer(rospy.Duration(0.1), self.on_sensors)
 
     def on_command(self, msg):
         self.command_rate = msg.payout_rate if msg.command == SpoolerCommand.VELOCITY else 0.0
+
+    def on_vehicle(self, msg):
+        if msg.data not in ICE_PICK and msg.data != "silent":
+            rospy.logerr("fake/vehicle: unknown mode '%s'", msg.data)
+            return
+        if ICE_PICK.get(msg.data, (None,))[0] != ICE_PICK.get(self.vehicle, (None,))[0]:
+            self.state_since = rospy.Time.now()
+        self.vehicle = msg.data
+
+    def publish_ice_pick(self, now):
+        if self.vehicle == "silent":
+            return
+        state, reason = ICE_PICK[self.vehicle]
+        m = IcePickState()
+        m.header.stamp = now - rospy.Duration(self.late_age) if self.vehicle == "late" else now
+        m.header.frame_id = "base_link"
+        m.state = state
+        m.state_name = STATE_NAMES[state]
+        m.reason = reason
+        m.time_in_state = (now - self.state_since).to_sec()
+        m.depth = self.vehicle_depth
+        m.bump_seen = state in (IcePickState.CONTACT, IcePickState.SETTLED)
+        self.ice_pick_pub.publish(m)
 
     def sonde_depth(self):
         return self.vehicle_depth + self.spooler_offset + self.payout
@@ -77,6 +125,7 @@ class FakePlant:
         o.pose.pose.position.z = -self.vehicle_depth
         o.pose.pose.orientation.w = 1.0
         self.odom_pub.publish(o)
+        self.publish_ice_pick(o.header.stamp)
 
     def publish_sensors(self):
         now = rospy.Time.now()

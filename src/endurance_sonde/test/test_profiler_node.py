@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The profiler nodelet against the fake plant: a bad goal is rejected naming the field, a full
 cast stops 1 m above the bottom, photographs, stows and publishes its binned profile and tf, a
-preempt mid-descent retracts, manual moves work."""
+preempt mid-descent retracts, manual moves work. The ice-pick is the mission's (mission/ice_pick,
+faked): a goal while it is not SETTLED waits naming its state and aborts after ice_pick_timeout; a
+CONTACT or RISING mid-cast retracts the sonde; a stale state (none coming, or stamped too long
+ago) is not an ice-pick."""
 import math
 import threading
 import unittest
@@ -9,10 +12,13 @@ import unittest
 import actionlib
 import rospy
 import tf2_ros
-from endurance_msgs.msg import BinnedProfile, ProfileAction, ProfileGoal, ProfileResult
+from endurance_msgs.msg import (BinnedProfile, IcePickState, ProfileAction, ProfileGoal,
+                                ProfileResult)
 from endurance_msgs.srv import SpoolManual, SpoolManualRequest
 from diagnostic_msgs.msg import DiagnosticArray
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, String
+
+ICE_PICK_TIMEOUT = 8.0  # [s] as in profiler_node.test
 
 
 class TestProfilerNode(unittest.TestCase):
@@ -33,6 +39,44 @@ class TestProfilerNode(unittest.TestCase):
         rospy.Subscriber("/diagnostics", DiagnosticArray, cls.on_diagnostics)
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
+        cls.ice_pick = None
+        cls.ice_pick_received = None
+        rospy.Subscriber("mission/ice_pick", IcePickState, cls.on_ice_pick)
+        cls.vehicle_pub = rospy.Publisher("fake/vehicle", String, queue_size=1, latch=True)
+
+    @classmethod
+    def on_ice_pick(cls, msg):
+        with cls.lock:
+            cls.ice_pick = msg
+            cls.ice_pick_received = rospy.Time.now()
+
+    def set_vehicle(self, mode, state=None):
+        """Commands the fake vehicle's ice-pick and waits until mission/ice_pick shows it (state
+        None: until it is silent; mode 'late': stamped over 2 s before its arrival)."""
+        self.vehicle_pub.publish(String(mode))
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                msg, received = self.ice_pick, self.ice_pick_received
+            if state is None:
+                if received is None or rospy.Time.now() - received > rospy.Duration(0.5):
+                    return
+            elif msg is not None and msg.state == state and \
+                    rospy.Time.now() - received < rospy.Duration(0.2) and \
+                    (mode != "late" or received - msg.header.stamp > rospy.Duration(2.0)):
+                return
+            rospy.sleep(0.05)
+        self.fail("the fake vehicle did not switch to '%s'" % mode)
+
+    def setUp(self):
+        self.set_vehicle("resting", IcePickState.SETTLED)
+
+    def tearDown(self):
+        self.set_vehicle("resting", IcePickState.SETTLED)
+        if self.client.get_state() in (actionlib.GoalStatus.ACTIVE, actionlib.GoalStatus.PENDING):
+            self.client.cancel_goal()
+            self.client.wait_for_result(rospy.Duration(60.0))
+        self.wait_stowed()
 
     @classmethod
     def on_payout(cls, msg):
@@ -124,6 +168,96 @@ class TestProfilerNode(unittest.TestCase):
         self.assertIn("estimator_state", values)
         self.assertGreater(int(values["casts"]), 1)
         self.assertGreater(int(values["altimeter_accepted"]), 0)
+        # The mission's ice-pick as the profiler judges it: the fake vehicle rests.
+        self.assertEqual(values["ice_pick"], "SETTLED (touching the ice and still for 5 s)")
+        self.assertEqual(values["ice_picked"], "yes")
+
+    def test_f_a_goal_while_not_settled_waits_then_aborts_naming_the_state(self):
+        self.set_vehicle("rising", IcePickState.RISING)
+        with self.lock:
+            del self.diagnostics[:]
+        feedback = []
+        start = rospy.Time.now()
+        self.client.send_goal(ProfileGoal(), feedback_cb=feedback.append)
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(ICE_PICK_TIMEOUT + 20.0)))
+        waited = (rospy.Time.now() - start).to_sec()
+        result = self.client.get_result()
+        self.assertEqual(self.client.get_state(), actionlib.GoalStatus.ABORTED)
+        self.assertEqual(result.outcome, ProfileResult.OUTCOME_ABORTED_FAULT)
+        self.assertEqual(result.message, "ice-pick not SETTLED within ice_pick_timeout: last "
+                         "RISING (vertical thrusters idle: floating up)")
+        self.assertGreater(waited, ICE_PICK_TIMEOUT - 0.5)
+        self.assertLess(self.payout, 0.02)  # nothing moved
+        waiting = "ICE_PICK_CHECK: waiting for the ice-pick: RISING (vertical thrusters idle: " \
+                  "floating up)"
+        states = [f.state for f in feedback]
+        self.assertIn(waiting, states)
+        # Waiting all along (the last feedback is the end of the cast: DONE).
+        self.assertEqual(set(states) - {"DONE"}, {waiting})
+        with self.lock:
+            summaries = [s.message for s in self.diagnostics]
+            last = {kv.key: kv.value for kv in self.diagnostics[-1].values}
+        self.assertIn(waiting, summaries)
+        self.assertEqual(last["ice_pick"], "RISING (vertical thrusters idle: floating up)")
+        self.assertEqual(last["ice_picked"], "no")
+
+    def test_g_settled_then_contact_or_rising_mid_cast_retracts(self):
+        for mode, state, name, reason in (
+                ("contact", IcePickState.CONTACT, "CONTACT",
+                 "stopped rising at the ice's draft, not yet still"),
+                ("rising", IcePickState.RISING, "RISING", "vertical thrusters idle: floating up")):
+            self.set_vehicle("resting", IcePickState.SETTLED)
+            self.wait_stowed()
+            self.client.send_goal(ProfileGoal(descent_speed=0.3))
+            deadline = rospy.Time.now() + rospy.Duration(60.0)
+            while rospy.Time.now() < deadline and self.payout < 1.0:
+                rospy.sleep(0.05)
+            self.assertGreater(self.payout, 1.0, name)
+            self.set_vehicle(mode, state)
+            left_at = self.payout
+            self.assertTrue(self.client.wait_for_result(rospy.Duration(120.0)), name)
+            result = self.client.get_result()
+            self.assertEqual(self.client.get_state(), actionlib.GoalStatus.ABORTED, name)
+            self.assertEqual(result.outcome, ProfileResult.OUTCOME_ABORTED_FAULT, name)
+            self.assertEqual(result.message, "vehicle left the ice-pick: ice-pick %s (%s); "
+                             "retracting; sonde stowed" % (name, reason))
+            self.assertLess(result.deepest_depth, 4.0 + 0.8 + left_at + 0.5, name)
+            self.assertLess(self.payout, 0.05, name)
+
+    def test_h_a_stale_ice_pick_is_not_an_ice_pick(self):
+        # Stamped too long ago: a goal waits, naming the age.
+        self.set_vehicle("late", IcePickState.SETTLED)
+        feedback = []
+        self.client.send_goal(ProfileGoal(), feedback_cb=feedback.append)
+        rospy.sleep(3.0)
+        self.assertLess(self.payout, 0.02)
+        self.assertTrue(feedback)
+        self.assertTrue(all(f.state.startswith(
+            "ICE_PICK_CHECK: waiting for the ice-pick: ice-pick state ") for f in feedback),
+            feedback[-1].state)
+        self.assertIn("s old (timeout 1 s): last SETTLED (touching the ice and still for 5 s)",
+                      feedback[-1].state)
+        self.client.cancel_goal()
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
+        self.assertEqual(self.client.get_state(), actionlib.GoalStatus.PREEMPTED)
+        self.assertLess(self.payout, 0.02)
+        # None coming any more, mid-cast: the sonde is retracted.
+        self.set_vehicle("resting", IcePickState.SETTLED)
+        self.client.send_goal(ProfileGoal(descent_speed=0.3))
+        deadline = rospy.Time.now() + rospy.Duration(60.0)
+        while rospy.Time.now() < deadline and self.payout < 1.0:
+            rospy.sleep(0.05)
+        self.assertGreater(self.payout, 1.0)
+        self.set_vehicle("silent")
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(120.0)))
+        result = self.client.get_result()
+        self.assertEqual(self.client.get_state(), actionlib.GoalStatus.ABORTED)
+        self.assertEqual(result.outcome, ProfileResult.OUTCOME_ABORTED_FAULT)
+        self.assertTrue(result.message.startswith("ice-pick lost: ice-pick state "),
+                        result.message)
+        self.assertIn("last SETTLED (touching the ice and still for 5 s); retracting",
+                      result.message)
+        self.assertLess(self.payout, 0.05)
 
     def test_d_manual_moves(self):
         rospy.wait_for_service("profile/manual", 10.0)
