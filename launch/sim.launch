@@ -18,6 +18,9 @@
   <!-- One checkpoint file per launch: a restarted filter resumes within this run, a new run starts
        at the deployment point. -->
   <arg name="checkpoint_file" default="/tmp/$(anon endurance_nav_sim).ckpt"/>
+  <arg name="ice_pick_monitor" default="true"
+       doc="an ice-pick detector always on, for casts commanded without the executive (false when
+            mission.launch runs its own, started by the executive)"/>
   <param name="/use_sim_time" value="true"/>
 
   <node pkg="endurance_sim" type="lake_sim" name="lake_sim" required="true" output="screen">
@@ -61,6 +64,16 @@
           respawn_delay="1">
       <rosparam command="load" file="$(find endurance_sonde)/config/profiler.yaml"/>
     </node>
+    <!-- The profiler casts only while mission/ice_pick says SETTLED: without the executive, a
+         detector that restarts itself (mode always) so that a cast commanded by hand works. -->
+    <group if="$(arg ice_pick_monitor)">
+      <rosparam command="load" file="$(dirname)/../config/mission.yaml"/>
+      <node pkg="nodelet" type="nodelet" name="ice_pick" output="screen"
+            args="load endurance_mission/IcePickNodelet sonde_manager" respawn="true"
+            respawn_delay="1">
+        <param name="mode" value="always"/>
+      </node>
+    </group>
     <node pkg="endurance_sim" type="bottom_camera" name="bottom_camera" output="screen">
       <param name="world_file" value="$(arg world_file)"/>
     </node>

@@ -22,6 +22,7 @@
     <arg name="sensors_file" value="$(arg sensors_file)"/>
     <arg name="initial_position" value="[0.0, 0.0, -8.0]"/>
     <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
+    <arg name="ice_pick_monitor" value="false"/>
   </include>
 
   <rosparam ns="lake_sim" param="initial_pose">{x: 0.0, y: 0.0, z: -8.0, yaw: 0.0}</rosparam>

@@ -8,8 +8,8 @@ add_message_files(
   BinnedProfile.msg
   ContactState.msg
   Dvl.msg
-  LightTarget.msg
   IcePickState.msg
+  LightTarget.msg
   MissionState.msg
   NavStatus.msg
   ProfileBin.msg

@@ -104,9 +104,13 @@ class MissionFourPoints(unittest.TestCase):
 
     def on_state(self, m):
         with self.lock:
+            if self.current is None and m.previous_state:
+                # Joined after the first transitions (they take a fraction of a second at the
+                # start): the state it came from is in the message.
+                self.transitions.append(("", m.previous_state, "(before the test joined)"))
             if self.current is None or self.current.state != m.state:
-                self.transitions.append((self.current.state if self.current else "", m.state,
-                                         m.reason))
+                self.transitions.append((self.current.state if self.current else
+                                         m.previous_state, m.state, m.reason))
                 self.pending.append((m.state, m.header.stamp.to_sec()))
             self.current = m
             self.states.append((m.header.stamp.to_sec(), m))
