@@ -28,6 +28,7 @@ from endurance_msgs.msg import (BinnedProfile, ContactState, MissionState, Profi
 from endurance_msgs.srv import SetFault
 
 ICE_STATES = ("ICE_PICK", "PROFILE", "DOCK", "DONE", "HOLD")
+ICE_DEPARTURE = 10.0  # [s] of sim time after an ice-pick in which a touch is still its departure
 
 
 def sigkill_node_process(node):
@@ -97,6 +98,7 @@ class MissionFourPoints(unittest.TestCase):
         self.ice_contacts_outside = []
         self.wall_events = []     # (sim time, mission state) of each new non-ice contact
         self.contacts_at_done = None  # sim/contacts when the mission reached DONE
+        self.last_on_ice = -1e9       # sim time of the last contact message in an ICE_STATE
         self.profiles = {}        # cast number -> bins of the published BinnedProfile
         self.current = None
         self.faults = FaultInjector() if rospy.get_param("~faults", False) else None
@@ -131,10 +133,17 @@ class MissionFourPoints(unittest.TestCase):
 
     def on_contacts(self, m):
         with self.lock:
-            if (m.touching_ice and self.current is not None
-                    and self.current.state not in ICE_STATES
-                    and self.current.state != "DESCEND_FROM_HOLE"):
-                self.ice_contacts_outside.append((m.header.stamp.to_sec(), self.current.state))
+            t = m.header.stamp.to_sec()
+            state = self.current.state if self.current is not None else ""
+            if state in ICE_STATES:
+                self.last_on_ice = t
+            # A new contact with the ice (an event, not the rest it is leaving: breaking away from
+            # the ice after a cast takes about a second) outside an ice-pick, a cast or the
+            # docking, and not in the first seconds after leaving one.
+            if (self.contacts is not None and m.ice_contacts > self.contacts.ice_contacts
+                    and state not in ICE_STATES and state != "DESCEND_FROM_HOLE"
+                    and t - self.last_on_ice > ICE_DEPARTURE):
+                self.ice_contacts_outside.append((round(t, 1), state))
             if self.contacts is not None and (
                     m.hole_wall_contacts > self.contacts.hole_wall_contacts
                     or m.bottom_contacts > self.contacts.bottom_contacts
