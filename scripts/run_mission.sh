@@ -7,7 +7,8 @@
 set -u
 cd "$(dirname "$0")/.."
 source scripts/env.sh
-source devel/setup.bash
+# catkin's environment hooks read variables that may be unset (ROS_DISTRO on a fresh shell).
+set +u; source devel/setup.bash; set -u
 rviz=${RVIZ:-0}; case "$rviz" in 1|true|yes) rviz=true;; *) rviz=false;; esac
 rtf=${RTF:-1.0}
 mission=${MISSION:-config/missions/default.yaml}
