@@ -99,7 +99,7 @@ foreach(dir config launch rviz)
   install(DIRECTORY ${target}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
 install(FILES nodelet_plugins.xml rviz_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/mission_monitor
+catkin_install_python(PROGRAMS scripts/mission_monitor scripts/report
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -153,4 +153,7 @@ if(CATKIN_ENABLE_TESTING)
   # The setpoint watchdog nodelet between a scripted setpoint stream and cmd/velocity_checked (no
   # executive, no simulator), and its refusal of a bad parameter.
   add_rostest(test/setpoint_watchdog.test)
+  # The post-mission report on a mission excerpt: every figure, its numbers against nav_replay's
+  # and export_profiles', a bag cut in the middle, a bag without some topics.
+  add_rostest(test/report.test)
 endif()

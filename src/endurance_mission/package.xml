@@ -33,6 +33,13 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>endurance_nav</exec_depend>
+  <exec_depend>endurance_sonde</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <test_depend>diagnostic_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rospy</test_depend>
