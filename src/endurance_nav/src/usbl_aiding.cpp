@@ -203,7 +203,7 @@ std::vector<FixReport> UsblAiding::addFix(const UsblFix& fix, const OdomSnapshot
   const Eigen::Vector2d d = odom_xy - odom_origin_;
   const Eigen::Vector2d t_rel =
       transponders_[static_cast<std::size_t>(transponder)].position.head<2>() - odom_origin_;
-  const Jacobian h = fixJacobian(x_, d, t_rel);
+  const Jacobian h = fixJacobian(x_, d, t_rel, config_.heading_error_min_lever);
   const Eigen::Vector2d z = g.vehicle_xy - odom_xy;
   const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * g.sigma * g.sigma;
   const Covariance prior = propagatedCovariance(at_fix.covariance_xy, fix.stamp);
@@ -298,7 +298,8 @@ void UsblAiding::decide(std::size_t index, std::vector<FixReport>* out) {
   }
   const Eigen::Matrix2d r_bar = info.inverse();
   const Eigen::Vector2d nu_bar = r_bar * info_nu;
-  const Jacobian h_anchor = fixJacobian(anchor.prior_state, anchor.d, anchor.transponder_xy);
+  const Jacobian h_anchor = fixJacobian(anchor.prior_state, anchor.d, anchor.transponder_xy,
+                                           config_.heading_error_min_lever);
   const double bias_stat =
       mahalanobis2(nu_bar, capCovariance(h_anchor * anchor.prior_covariance * h_anchor.transpose(),
                                          config_.gate_cap_sigma) +
@@ -331,7 +332,8 @@ void UsblAiding::tryReacquire(std::vector<FixReport>* out) {
   while (recent_rejections_.size() > n) recent_rejections_.pop_front();
   if (recent_rejections_.size() < n) return;
   const Candidate& newest = recent_rejections_.back();
-  const Jacobian h_newest = fixJacobian(x_, newest.d, newest.transponder_xy);
+  const Jacobian h_newest = fixJacobian(x_, newest.d, newest.transponder_xy,
+                                           config_.heading_error_min_lever);
   const Eigen::Matrix2d p = h_newest *
                             propagatedCovariance(newest.odom_covariance, newest.report.stamp) *
                             h_newest.transpose();

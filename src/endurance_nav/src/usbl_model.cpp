@@ -52,12 +52,17 @@ Eigen::Vector2d UsblAiding::predictFix(const State& x, const Eigen::Vector2d& d,
 }
 
 UsblAiding::Jacobian UsblAiding::fixJacobian(const State& x, const Eigen::Vector2d& d,
-                                             const Eigen::Vector2d& transponder) {
+                                             const Eigen::Vector2d& transponder,
+                                             double min_lever) {
   const Eigen::Rotation2Dd rotate(x(2));
-  const Eigen::Vector2d ra = rotate * (transponder - x.head<2>());
+  const Eigen::Vector2d a = transponder - x.head<2>();
+  const Eigen::Vector2d ra = rotate * a;
   Jacobian h;
   h.leftCols<2>() = rotate.toRotationMatrix();
-  h.col(2) = Eigen::Vector2d(ra.y(), -ra.x());  // -J R(b) A
+  // -J R(b) A; zero when the lever A is too short to observe the heading error (section 2): the
+  // fix then leaves it and its correlations alone rather than turn the start offset's error into
+  // a rotation.
+  h.col(2) = a.norm() < min_lever ? Eigen::Vector2d::Zero() : Eigen::Vector2d(ra.y(), -ra.x());
   h.col(3) = -d / ((1.0 + x(3)) * (1.0 + x(3)));
   return h;
 }
@@ -91,12 +96,8 @@ void UsblAiding::fuse(const Candidate& fix) {
   const Eigen::Matrix2d& odom_cov_at = fix.odom_covariance;
   const double stamp = fix.report.stamp;
   // Linearised at the current estimate (extended Kalman filter).
-  Jacobian h = fixJacobian(x_, fix.d, fix.transponder_xy);
-  if ((fix.transponder_xy - x_.head<2>()).norm() < config_.heading_error_min_lever) {
-    // The heading error's lever A is too short to observe it (section 2): the fix leaves it
-    // and its correlations alone rather than turn the start offset's error into a rotation.
-    h.col(2).setZero();
-  }
+  const Jacobian h =
+      fixJacobian(x_, fix.d, fix.transponder_xy, config_.heading_error_min_lever);
   Covariance p;
   Eigen::Matrix2d noise = r;
   if (stamp >= ref_stamp_) {

@@ -176,11 +176,13 @@ class UsblAiding {
   static Eigen::Vector2d offsetAt(const State& x, const Eigen::Vector2d& d);
   static Jacobian offsetJacobian(const State& x, const Eigen::Vector2d& d);
   /// What a fix measures (z) at odom displacement d of a transponder at `transponder` (map xy
-  /// minus the track's odom start), for state x, and its Jacobian.
+  /// minus the track's odom start), for state x, and its Jacobian. A transponder nearer the
+  /// estimated start than `min_lever` gives the heading error no column (its lever is too short
+  /// to observe it: the gate, the fusion and the re-acquisition all see the same rule).
   static Eigen::Vector2d predictFix(const State& x, const Eigen::Vector2d& d,
                                     const Eigen::Vector2d& transponder);
   static Jacobian fixJacobian(const State& x, const Eigen::Vector2d& d,
-                              const Eigen::Vector2d& transponder);
+                              const Eigen::Vector2d& transponder, double min_lever);
   Covariance propagatedCovariance(const Eigen::Matrix2d& odom_cov_at, double stamp) const;
   bool inMask(const Eigen::Vector2d& xy) const;
   int sectorOf(double bearing, int transponder) const;
