@@ -145,6 +145,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_clock_mapper test/test_main.cpp test/test_clock_mapper.cpp)
   target_link_libraries(test_clock_mapper ${PROJECT_NAME}_core)
 
+  catkin_add_gtest(test_rejection_watch test/test_main.cpp test/test_rejection_watch.cpp)
+
   catkin_add_gtest(test_copley_scheduler test/test_main.cpp test/test_copley_scheduler.cpp)
   target_link_libraries(test_copley_scheduler ${PROJECT_NAME}_core)
 

@@ -53,8 +53,8 @@ void DriverNodelet::onInit() {
         params.number("expected_rate", defaultExpectedRate(), Range::closed(1e-3, 1e4), "Hz");
     max_age_ = params.number("max_age", 3.0 / rate, 1e-3, 3600.0, "s");
     read_timeout_ = params.number("read_timeout", 0.02, 1e-3, 1.0, "s");
-    reject_alarm_ =
-        params.number("reject_alarm", std::max(5.0, 3.0 / rate), 0.1, 3600.0, "s");
+    rejection_watch_ = RejectionWatch(
+        params.number("reject_alarm", std::max(5.0, 3.0 / rate), 0.1, 3600.0, "s"));
     min_rate_ = rate * 0.8;
     max_rate_ = rate * 1.2;
     configure(nh, params);
@@ -189,23 +189,16 @@ void DriverNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
   // Every frame rejected: bytes arrive and frame, but none passes (a wrong address, unit or
   // output format; a recording re-parsed with another vehicle's settings). Said loudly.
   const std::uint64_t rejected = p.checksum_failures + p.truncated + p.malformed;
-  if (p.frames_ok != good_seen_ || rejected < rejected_at_good_) {
-    good_seen_ = p.frames_ok;
-    rejected_at_good_ = rejected;
-    reject_since_ = -1.0;
-  } else if (rejected > rejected_at_good_ && reject_since_ < 0.0) {
-    reject_since_ = now;
-  }
-  const bool rejecting = reject_since_ >= 0.0 && now - reject_since_ >= reject_alarm_ &&
-                         rejected - rejected_at_good_ >= 3;
+  rejection_watch_.update(p.frames_ok, rejected, now);
+  const bool rejecting = rejection_watch_.rejecting();
   if (rejecting) {
     NODELET_ERROR_THROTTLE(30.0,
                            "%s: every frame rejected for %.0f s (%llu since the last good one: "
                            "checksum %llu, truncated %llu, malformed %llu of %llu in all; %llu "
                            "good): the device's settings (address, unit, output format, baud "
                            "rate) do not match what it sends",
-                           device_name_.c_str(), now - reject_since_,
-                           static_cast<unsigned long long>(rejected - rejected_at_good_),
+                           device_name_.c_str(), rejection_watch_.rejectingFor(),
+                           static_cast<unsigned long long>(rejection_watch_.rejectedSinceGood()),
                            static_cast<unsigned long long>(p.checksum_failures),
                            static_cast<unsigned long long>(p.truncated),
                            static_cast<unsigned long long>(p.malformed),
@@ -218,8 +211,8 @@ void DriverNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) 
     stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,
                   "every frame rejected for %.0f s (%llu): check the device settings "
                   "(address, unit, output format)",
-                  now - reject_since_,
-                  static_cast<unsigned long long>(rejected - rejected_at_good_));
+                  rejection_watch_.rejectingFor(),
+                  static_cast<unsigned long long>(rejection_watch_.rejectedSinceGood()));
   } else if (last <= 0.0) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "connected, no good frame yet");
   } else if (age > max_age_) {

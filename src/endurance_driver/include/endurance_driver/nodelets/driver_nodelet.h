@@ -50,6 +50,7 @@
 
 #include "endurance_driver/clock_mapper.h"
 #include "endurance_driver/protocol/parser_stats.h"
+#include "endurance_driver/rejection_watch.h"
 #include "endurance_driver/transport/transport.h"
 
 namespace endurance_driver {
@@ -120,11 +121,7 @@ class DriverNodelet : public nodelet::Nodelet {
   double max_rate_ = 0.0;       // [Hz]
   double max_age_ = 1.0;        // [s]
   double read_timeout_ = 0.02;  // [s]
-  double reject_alarm_ = 5.0;   // [s]
-  // Rejection watch (diagnose() only): good frames and rejections at the last good frame, and
-  // since when [s] frames have been rejected without a good one (-1: not).
-  std::uint64_t good_seen_ = 0, rejected_at_good_ = 0;
-  double reject_since_ = -1.0;
+  RejectionWatch rejection_watch_;  // diagnose() only
   std::string uri_;
   std::atomic<double> last_good_{0.0};  // [s] arrival time of the last good frame
   std::atomic<bool> connected_{false};
