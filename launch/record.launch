@@ -2,8 +2,9 @@
   <!-- rosbag record of a mission, lz4-compressed and split, by named topic profile:
          field  everything needed to re-parse the instruments' bytes and re-navigate afterwards
                 (raw/* of every driver, the parsed sensors, navigation, mission, profiler,
-                docking, control, diagnostics, tf; the simulator's truth when it runs);
-         debug  the field profile plus the cameras' images and the rviz markers.
+                docking, control, diagnostics, tf, the sonde camera's bottom pictures (a few
+                per cast); the simulator's truth when it runs);
+         debug  the field profile plus the upward camera's images and the rviz markers.
        Usage: roslaunch launch/record.launch profile:=field bag:=/data/mission.bag
        (split files are named mission_0.bag, mission_1.bag, ...; split_mb:=0 writes one file).
        launch/replay.launch plays such a bag back through the drivers and the filter. -->
@@ -17,11 +18,10 @@
     /nav/usbl_accepted /nav/usbl_rejected /mission/state /mission/ice_pick /cmd/velocity
     /cmd/velocity_checked /thrusters/command /watchdog/event /profile/goal /profile/result
     /profile/feedback /profile/status /profile/binned /dock/goal /dock/result /dock/feedback
-    /dock/status /light_target /diagnostics /rosout /tf /tf_static /sim/ground_truth
-    /sim/contacts"/>
-  <arg name="debug_topics" default="/camera_up/image_raw /camera_up/camera_info
-    /sonde/camera/image_raw /light_debug /mission/markers /profile/markers /mapping/voxels
-    /mapping/returns /dock_server/markers /dock_server/planned_spiral /dock_server/flown_path
+    /dock/status /light_target /diagnostics /rosout /tf /tf_static /sonde/camera/image_raw
+    /sonde/camera/camera_info /sim/ground_truth /sim/contacts"/>
+  <arg name="debug_topics" default="/camera_up/image_raw /camera_up/camera_info /light_debug
+    /mission/markers /profile/markers /mapping/voxels /mapping/returns /dock_server/markers /dock_server/planned_spiral /dock_server/flown_path
     /sim/world_markers"/>
   <arg name="topics" value="$(eval field_topics if profile == 'field' else field_topics + ' ' + debug_topics if profile == 'debug' else profile_must_be_field_or_debug)"/>
 
