@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # `make run`: the default simulated profiling mission from deploy to docked, headless unless RVIZ=1.
 # Writes a run folder (runs/<UTC time>/): the bag of the field topics, the exported profiles (CSV +
-# CF NetCDF), the sonar map (map/: map.bt, map_bathymetry.asc/.png, map_points.csv), the launch log
-# and summary.json; prints its path. Ctrl-C ends the mission cleanly and
-# keeps everything recorded so far.
+# CF NetCDF), the sonar map (map/: map.bt, map_bathymetry.asc/.png, map_points.csv), the launch log,
+# summary.json and the post-mission report (report/report.html); prints its path. Ctrl-C ends the
+# mission cleanly and keeps everything recorded so far.
 set -u
 cd "$(dirname "$0")/.."
 source scripts/env.sh
@@ -49,9 +49,14 @@ timeout 60 rosservice call /mapping/save > "$run_dir/map_save.log" 2>&1 \
 stop
 trap - INT TERM
 if ls "$run_dir"/mission.bag* >/dev/null 2>&1; then
-  bag=$(ls "$run_dir"/mission.bag | head -1)
+  # (mission.bag.active: a recording that was not closed; the report reindexes a copy of it)
+  bag=$(ls "$run_dir"/mission.bag "$run_dir"/mission.bag.active 2>/dev/null | head -1)
   rosrun endurance_sonde export_profiles --bag "$bag" --out "$run_dir/profiles" \
     > "$run_dir/export.log" 2>&1 && echo "profiles: $run_dir/profiles ($(ls "$run_dir/profiles" | wc -l) files)"
+  # The post-mission report: report/report.html, its figures and numbers.csv.
+  rosrun endurance_mission report --bag "$bag" --out "$run_dir/report" --map "$run_dir/map" \
+    > "$run_dir/report.log" 2>&1
+  tail -n 1 "$run_dir/report.log"
 fi
 echo "run folder: $run_dir"
 exit $status
