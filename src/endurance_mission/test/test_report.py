@@ -179,6 +179,42 @@ class Report(unittest.TestCase):
         for name in ("map.png", "docking.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
 
+    def test_index_reader_equals_rosbag(self):
+        # The report's own reader of the bag's index gives rosbag's messages, times and order.
+        import importlib.machinery
+        import importlib.util
+        import rosbag
+        loader = importlib.machinery.SourceFileLoader("report_module", REPORT)
+        spec = importlib.util.spec_from_loader("report_module", loader)
+        report = importlib.util.module_from_spec(spec)
+        loader.exec_module(report)
+        topics = {"/usbl/fix", "/mission/state", "/diagnostics", "/sonde/sample", "/nav/odom"}
+        fast = report.IndexedBag(BAG)
+        mine = [(topic, data, t.to_sec()) for topic, _, _, data, t in fast.read(topics, {})]
+        with rosbag.Bag(BAG) as bag:
+            theirs = [(topic, raw[1], t.to_sec()) for topic, raw, t in
+                      bag.read_messages(topics=sorted(topics), raw=True)]
+            info = {k: (v.msg_type, v.message_count)
+                    for k, v in bag.get_type_and_topic_info().topics.items()}
+            self.assertAlmostEqual(fast.get_start_time(), bag.get_start_time(), places=6)
+            # rosbag's end time is its last chunk's (this bag had pictures appended, their chunk
+            # ends before the mission did); the reader's is the latest chunk end of all.
+            self.assertAlmostEqual(fast.get_end_time(),
+                                   max(c.end_time.to_sec() for c in bag._chunks), places=6)
+        self.assertEqual(fast.topic_info(), info)
+        self.assertEqual(len(mine), len(theirs))
+        # Per topic the same messages in the same order (between topics, messages of the same
+        # time may come in another order).
+        for topic in sorted(topics):
+            a = [(bytes(m[1]), round(m[2], 6)) for m in mine if m[0] == topic]
+            b = [(bytes(m[1]), round(m[2], 6)) for m in theirs if m[0] == topic]
+            self.assertEqual(len(a), len(b), topic)
+            self.assertGreater(len(a), 0, topic)
+            differ = sum(1 for x, y in zip(a, b) if x != y)
+            self.assertEqual(differ, 0, "%s: %d of %d messages differ" % (topic, differ, len(a)))
+        times = [m[2] for m in mine]
+        self.assertEqual(times, sorted(times), "not in time order")
+
     def test_unreadable_input(self):
         junk = os.path.join(self.tmp, "junk.bag")
         with open(junk, "wb") as f:
