@@ -157,26 +157,43 @@ class Report(unittest.TestCase):
         s = summary_of(out)
         self.assertLess(float(s["duration"]), float(summary_of(self.out)["duration"]))
 
-    def test_bag_without_some_topics(self):
+    def thin(self, name, dropped):
+        """The report on a copy of the excerpt without `dropped`: (its page, its dir)."""
         import rosbag
-        thin = os.path.join(self.tmp, "thin.bag")
-        dropped = ("/usbl/fix", "/sonde/sample", "/sonde/camera/image_raw")
+        thin = os.path.join(self.tmp, name + ".bag")
         with rosbag.Bag(BAG) as src, rosbag.Bag(thin, "w") as dst:
             keep = [t for t in src.get_type_and_topic_info().topics if t not in dropped]
             for topic, msg, t in src.read_messages(topics=keep, raw=True):
                 dst.write(topic, msg, t, raw=True)
-        out = os.path.join(self.tmp, "thin")
+        out = os.path.join(self.tmp, name)
         rc, log = run([sys.executable, REPORT, "--bag", thin, "--out", out, "--no-nav-replay"])
         self.assertNotIn("Traceback", log)
         self.assertEqual(rc, 0, log)
         with open(os.path.join(out, "report.html")) as f:
-            page = f.read()
+            return f.read(), out
+
+    def test_bag_without_some_topics(self):
+        dropped = ("/usbl/fix", "/sonde/sample", "/sonde/camera/image_raw", "/dock/feedback")
+        page, out = self.thin("thin", dropped)
         for topic in dropped:
             self.assertIn("no %s in the bag" % topic, page)
         for name in ("usbl_horizontal.png", "usbl_vertical.png", "profiles.png",
                      "bottom_image.png"):
             self.assertFalse(os.path.exists(os.path.join(out, name)), name)
         for name in ("map.png", "docking.png"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
+        self.assertEqual(summary_of(out)["final_state"], "DONE")
+
+    def test_bag_without_ground_truth(self):
+        # The USBL errors are then taken against the navigation estimate, and the page says so.
+        page, out = self.thin("no_truth", ("/sim/ground_truth",))
+        self.assertIn("no /sim/ground_truth in the bag", page)
+        self.assertIn("USBL errors against the navigation estimate (/nav/odom)", page)
+        n = numbers_of(out)
+        self.assertGreater(int(n[("usbl", "fixes_compared")]), 100)
+        with open(os.path.join(out, "numbers.csv")) as f:
+            self.assertIn("fixes against the navigation estimate", f.read())
+        for name in ("usbl_horizontal.png", "usbl_vertical.png", "map.png", "docking.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
 
     def test_index_reader_equals_rosbag(self):
