@@ -15,6 +15,22 @@ ahrs:                          # LORD MicroStrain 3DM-GX5-25, MIP binary over TC
   gyro_noise: 0.0015           # [rad/s] 1-sigma per sample: datasheet noise density 0.005 deg/s/rtHz x sqrt(100 Hz) x ~3
   gyro_bias: 0.0002            # [rad/s] constant per axis, ~8 deg/h in-run bias stability (datasheet)
   accel_noise: 0.002           # [m/s^2] 1-sigma: datasheet 25 ug/rtHz x sqrt(100 Hz) x ~8
+  # Heading errors that do not cancel on a closed path. The shapes and relative sizes are the
+  # instrument's: the 3DM-GX5-25 datasheet gives +-0.8 deg (typical) dynamic heading accuracy,
+  # shared here between the residual deviation of a hard/soft-iron calibration (one-cycle,
+  # two-cycle in the true heading, phases drawn per seed) and a slow wander of the AHRS's heading
+  # under a weak horizontal field (inclination about -80 deg in the Dry Valleys).
+  heading_deviation_one_cycle: 0.0087  # [rad] 0.5 deg amplitude
+  heading_deviation_two_cycle: 0.0044  # [rad] 0.25 deg amplitude
+  heading_wander: 0.0087       # [rad] 0.5 deg stationary 1-sigma, first-order Gauss-Markov
+  heading_wander_tau: 600.0    # [s] time constant
+  # Calibration, done once: the level of the three terms above that gives the paper's dead
+  # reckoning, 50 % CEP of 0.1 % of distance travelled at West Lake Bonney, over a mission mix
+  # like the paper's (bench_nav_missions --calibration: grid profiling missions of 1-2.5 km with
+  # rests under the ice and out-and-backs). Never retuned for a test.
+  heading_error_level: 0.25
+  gyro_bias_instability: 0.000039  # [rad/s] 8 deg/h: datasheet in-run bias instability, Gauss-Markov
+  gyro_bias_tau: 300.0         # [s] time constant of the bias wander
 
 dvl:                           # Teledyne RDI Workhorse Navigator 600 kHz, PD0 over TCP
   port: 5102
@@ -31,6 +47,15 @@ dvl:                           # Teledyne RDI Workhorse Navigator 600 kHz, PD0 o
   bubbles_dropout: 0.6         # [-] probability a ping is lost under fault dvl_bubbles (seed Mission 2:
                                # melt bubbles under the ice blinded the DVL)
   bubbles_velocity_noise: 0.05 # [m/s] extra 1-sigma under dvl_bubbles
+  # Sound speed: the Workhorse computes it from its transducer thermistor, the depth and the
+  # salinity setting (EZ1111101, ES0: the fresh-water setting a lake team would use). The lake's
+  # fresh lens holds 0.4-2.5 PSU above the halocline (config/lake/west_lake_bonney_water.csv), so
+  # the assumed speed is 0.5-3 m/s low and the velocities 0.04-0.2 % short, more with depth.
+  sound_speed: 0.0             # [m/s] 0 = computed; 1400..1600 a fixed EC setting
+  salinity: 0.0                # [PSU] the ES setting
+  # [rad] roll, pitch, yaw of the DVL head against the AHRS left by the mounting: 0.1, 0.1 and
+  # 0.25 deg, the residual of an in-situ alignment calibration (Kinsey & Whitcomb 2007, IEEE JOE)
+  misalignment: [0.0017, -0.0017, 0.0044]
 
 depth:                         # two Paroscientific Digiquartz 8CDP-series, P4 continuous, over TCP
   rate: 10.0                   # [Hz] each (issue 3)

@@ -79,6 +79,118 @@ TEST(EmulatorConfig, LoadsAndValidates) {
     EXPECT_NE(m.find("got 'five'"), std::string::npos) << m;
   }
   std::remove(bad.c_str());
+  // A fixed DVL sound speed outside the instrument's setting range.
+  std::ifstream in2(test::configDir() + "/sim_sensors.yaml");
+  std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  const std::size_t at2 = text2.find("  sound_speed: 0.0");
+  ASSERT_NE(at2, std::string::npos);
+  text2.replace(at2, 18, "  sound_speed: 1300");
+  std::ofstream(bad) << text2;
+  try {
+    EmulatorConfig::load(bad);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'dvl.sound_speed'"), std::string::npos) << m;
+    EXPECT_NE(m.find("1400..1600"), std::string::npos) << m;
+  }
+  std::remove(bad.c_str());
+}
+
+TEST(Ahrs, HeadingDeviationFollowsTheTrueHeadingInOneAndTwoCycles) {
+  AhrsConfig c = config().ahrs;
+  ASSERT_GT(c.heading_deviation_one_cycle, 0.0);
+  ASSERT_GT(c.heading_deviation_two_cycle, 0.0);
+  c.heading_wander = 0.0;
+  AhrsModel model(c, 21);
+  // Fourier coefficients of the error over one turn of the true heading.
+  const int n = 3600;
+  double mean = 0.0, a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double yaw = 2.0 * M_PI * i / n;
+    const double e = model.systematicHeadingError(i * 0.01, yaw);
+    mean += e / n;
+    a1 += 2.0 * e * std::cos(yaw) / n;
+    b1 += 2.0 * e * std::sin(yaw) / n;
+    a2 += 2.0 * e * std::cos(2.0 * yaw) / n;
+    b2 += 2.0 * e * std::sin(2.0 * yaw) / n;
+  }
+  const double level = c.heading_error_level;
+  EXPECT_NEAR(mean, c.heading_bias, 1e-9);
+  EXPECT_NEAR(std::hypot(a1, b1), level * c.heading_deviation_one_cycle, 1e-9);
+  EXPECT_NEAR(std::hypot(a2, b2), level * c.heading_deviation_two_cycle, 1e-9);
+  // Out and back on reciprocal headings the one-cycle terms add instead of cancelling.
+  AhrsModel again(c, 21);
+  const double out = again.systematicHeadingError(0.0, 0.4);
+  const double back = again.systematicHeadingError(1.0, 0.4 + M_PI);
+  EXPECT_NEAR(out - back, 2.0 * level * c.heading_deviation_one_cycle *
+                              std::sin(0.4 + std::atan2(a1, b1)), 1e-9);
+}
+
+TEST(Ahrs, HeadingWanderIsGaussMarkovOfTheConfiguredSigmaAndTimeConstant) {
+  AhrsConfig c = config().ahrs;
+  c.heading_deviation_one_cycle = c.heading_deviation_two_cycle = 0.0;
+  c.heading_bias = 0.0;
+  c.heading_error_level = 1.0;
+  c.heading_wander = 0.01;
+  c.heading_wander_tau = 50.0;
+  AhrsModel model(c, 5);
+  std::vector<double> e;
+  for (int i = 0; i < 200000; ++i) {
+    e.push_back(model.systematicHeadingError(i * 1.0, 0.0));
+  }
+  EXPECT_NEAR(stdOf(e), 0.01, 0.001);
+  // Autocorrelation one time constant apart: exp(-1).
+  const double m = meanOf(e), var = stdOf(e) * stdOf(e);
+  double r = 0.0;
+  for (std::size_t i = 0; i + 50 < e.size(); ++i) r += (e[i] - m) * (e[i + 50] - m);
+  r /= static_cast<double>(e.size() - 50) * var;
+  EXPECT_NEAR(r, std::exp(-1.0), 0.05);
+  // The gyro bias wanders by its instability too.
+  EXPECT_GT(model.gyroBiasWander().norm(), 0.0);
+  EXPECT_LT(model.gyroBiasWander().norm(), 6.0 * c.gyro_bias_instability);
+}
+
+TEST(Dvl, VelocityIsScaledByTheAssumedOverTheTrueSoundSpeed) {
+  DvlConfig c = config().dvl;
+  c.misalignment.setZero();
+  FaultSet faults;
+  for (double fixed : {0.0, 1500.0}) {
+    c.sound_speed = fixed;
+    for (double z : {-5.0, -20.0}) {
+      DvlModel model(c, 13);
+      const Truth t = truthAt(300.0, -100.0, z, 0.3, 0.5);
+      const Eigen::Vector3d dvl = t.state.position + t.state.orientation * c.mount;
+      const WaterProperties water = lake()->waterAt(-dvl.z());
+      const double assumed = model.assumedSoundSpeed(water.temperature, -dvl.z());
+      if (fixed > 0.0) {
+        EXPECT_DOUBLE_EQ(assumed, fixed);
+      } else {
+        EXPECT_DOUBLE_EQ(assumed,
+                         WaterColumn::soundSpeed(water.temperature, c.salinity, -dvl.z()));
+      }
+      std::vector<double> vx;
+      proto::pd0::Pd0Parser parser;
+      for (int i = 0; i < 200; ++i) {
+        const std::vector<std::uint8_t> bytes = model.encode(t, *lake(), faults);
+        std::vector<proto::pd0::Ensemble> out;
+        parser.feed(bytes.data(), bytes.size(), out);
+        ASSERT_EQ(out.size(), 1u);
+        ASSERT_TRUE(out[0].bottomLock());
+        EXPECT_NEAR(out[0].variable.speed_of_sound, assumed, 0.51);  // PD0: 1 m/s resolution
+        EXPECT_NEAR(out[0].variable.salinity, c.salinity, 1e-9);
+        vx.push_back(-out[0].bottom_track.velocity[1]);
+      }
+      const double expected = 0.5 * (1.0 + c.scale_factor_bias) * assumed / water.sound_speed;
+      EXPECT_NEAR(meanOf(vx), expected, 4.0 * c.velocity_noise / 14.0) << "z " << z;
+      if (fixed > 0.0 && z > -10.0) {
+        EXPECT_GT(meanOf(vx), 0.5 * 1.05);  // 1500 m/s in the ~1406 m/s fresh lens: 6 % fast
+      }
+      if (fixed == 0.0 && z < -10.0) {
+        EXPECT_LT(meanOf(vx), 0.5 * 0.95);  // the fresh-water setting in the brine: 6 % slow
+      }
+    }
+  }
 }
 
 TEST(Faults, NamedFaultsSwitchAndUnknownNamesAreListed) {
@@ -97,6 +209,8 @@ TEST(Faults, NamedFaultsSwitchAndUnknownNamesAreListed) {
 TEST(Ahrs, MipAttitudeDecodesBackToTheTruthPlusHeadingBias) {
   AhrsConfig c = config().ahrs;
   c.heading_noise = c.attitude_noise = c.gyro_noise = c.accel_noise = c.gyro_bias = 0.0;
+  c.heading_deviation_one_cycle = c.heading_deviation_two_cycle = c.heading_wander = 0.0;
+  c.gyro_bias_instability = 0.0;
   AhrsModel model(c, 7);
   Truth t = truthAt(10.0, 20.0, -5.0, 0.7);
   t.state.orientation = t.state.orientation * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY());
@@ -127,9 +241,14 @@ TEST(Ahrs, MipAttitudeDecodesBackToTheTruthPlusHeadingBias) {
 
 TEST(Dvl, BottomTrackVelocityAndRangesFromTheBathymetry) {
   DvlConfig c = config().dvl;
+  c.misalignment.setZero();
   DvlModel model(c, 11);
   FaultSet faults;
   const Truth t = truthAt(300.0, -100.0, -20.0, 0.3, 0.5);
+  const Eigen::Vector3d head = t.state.position + t.state.orientation * c.mount;
+  const WaterProperties water = lake()->waterAt(-head.z());
+  const double sound_scale = model.assumedSoundSpeed(water.temperature, -head.z()) /
+                             water.sound_speed;
   std::vector<double> vx;
   proto::pd0::Pd0Parser parser;
   for (int i = 0; i < 200; ++i) {
@@ -153,7 +272,8 @@ TEST(Dvl, BottomTrackVelocityAndRangesFromTheBathymetry) {
       EXPECT_GT(e.variable.speed_of_sound, 1400.0);
     }
   }
-  EXPECT_NEAR(meanOf(vx), 0.5 * (1.0 + c.scale_factor_bias), 4.0 * c.velocity_noise / 14.0);
+  EXPECT_NEAR(meanOf(vx), 0.5 * (1.0 + c.scale_factor_bias) * sound_scale,
+              4.0 * c.velocity_noise / 14.0);
   EXPECT_NEAR(stdOf(vx), c.velocity_noise, 0.3 * c.velocity_noise);
 }
 
@@ -295,6 +415,15 @@ TEST(Usbl, FixLeavesAfterItsProcessingDelayCarryingItsTimeOfValidity) {
   ASSERT_TRUE(b.fix(t, *lake(), faults, &fb));
   EXPECT_DOUBLE_EQ(fa.x, fb.x);
   EXPECT_DOUBLE_EQ(fa.y, fb.y);
+  // The output queue: nothing leaves before delay_min, everything by delay_max, in order.
+  UsblModel q(c, 31);
+  q.queue(10.0, "first");
+  q.queue(12.5, "second");
+  EXPECT_TRUE(q.sentencesDue(10.0 + c.delay_min - 0.01).empty());
+  EXPECT_EQ(q.sentencesDue(10.0 + c.delay_max), std::vector<std::string>{"first"});
+  EXPECT_TRUE(q.sentencesDue(12.5 + c.delay_min - 0.01).empty());
+  EXPECT_EQ(q.sentencesDue(12.5 + c.delay_max), std::vector<std::string>{"second"});
+  EXPECT_TRUE(q.sentencesDue(100.0).empty());
 }
 
 TEST(Usbl, InterrogatesEachTransponderInTurn) {

@@ -29,6 +29,15 @@ EmulatorConfig EmulatorConfig::load(const std::string& path) {
   c.ahrs.gyro_noise = a["gyro_noise"].asDouble(kTiny, 1.0, "rad/s");
   c.ahrs.gyro_bias = a["gyro_bias"].asDouble(-1.0, 1.0, "rad/s");
   c.ahrs.accel_noise = a["accel_noise"].asDouble(kTiny, 10.0, "m/s^2");
+  c.ahrs.heading_deviation_one_cycle =
+      a["heading_deviation_one_cycle"].asDouble(0.0, 0.5, "rad", 0.0);
+  c.ahrs.heading_deviation_two_cycle =
+      a["heading_deviation_two_cycle"].asDouble(0.0, 0.5, "rad", 0.0);
+  c.ahrs.heading_wander = a["heading_wander"].asDouble(0.0, 0.5, "rad", 0.0);
+  c.ahrs.heading_wander_tau = a["heading_wander_tau"].asDouble(1.0, 1.0e6, "s", 600.0);
+  c.ahrs.heading_error_level = a["heading_error_level"].asDouble(0.0, 10.0, "", 1.0);
+  c.ahrs.gyro_bias_instability = a["gyro_bias_instability"].asDouble(0.0, 0.1, "rad/s", 0.0);
+  c.ahrs.gyro_bias_tau = a["gyro_bias_tau"].asDouble(1.0, 1.0e6, "s", 300.0);
 
   const YamlField d = root["dvl"];
   c.dvl.port = portField(d["port"]);
@@ -42,6 +51,15 @@ EmulatorConfig EmulatorConfig::load(const std::string& path) {
   c.dvl.max_range = d["max_range"].asDouble(c.dvl.min_range + 0.1, 1000.0, "m");
   c.dvl.bubbles_dropout = d["bubbles_dropout"].asDouble(0.0, 1.0, "");
   c.dvl.bubbles_velocity_noise = d["bubbles_velocity_noise"].asDouble(kTiny, 5.0, "m/s");
+  // 0 (computed from temperature and salinity) or a fixed setting in the RDI EC range.
+  c.dvl.sound_speed = d["sound_speed"].asDouble(0.0, 1600.0, "m/s", 0.0);
+  if (c.dvl.sound_speed > 0.0 && c.dvl.sound_speed < 1400.0) {
+    d["sound_speed"].fail("0 (computed) or 1400..1600 m/s");
+  }
+  c.dvl.salinity = d["salinity"].asDouble(0.0, 40.0, "PSU", 0.0);
+  if (d["misalignment"].exists()) {
+    c.dvl.misalignment = d["misalignment"].asVector3(-0.2, 0.2, "rad");
+  }
 
   const YamlField p = root["depth"];
   c.depth.rate = p["rate"].asDouble(0.1, 100.0, "Hz");

@@ -15,6 +15,13 @@ namespace emulators {
 // ------------------------------------------------------------------------------------- DVL
 DvlModel::DvlModel(const DvlConfig& config, std::uint32_t seed) : config_(config), rng_(seed) {}
 
+double DvlModel::assumedSoundSpeed(double temperature, double depth) const {
+  if (config_.sound_speed > 0.0) {
+    return config_.sound_speed;
+  }
+  return WaterColumn::soundSpeed(temperature, config_.salinity, depth);
+}
+
 double DvlModel::beamRange(const LakeWorld& world, const Eigen::Vector3d& from,
                            const Eigen::Vector3d& direction, double max_range) {
   constexpr double kStep = 0.25;  // [m]; the bathymetry varies over tens of metres
@@ -71,7 +78,11 @@ pd0::Ensemble DvlModel::ping(const Truth& truth, const LakeWorld& world, const F
   e.variable.ensemble_number = ++ensemble_;
   e.variable.has_time = true;
   e.variable.time = kInstrumentEpoch + truth.time;
-  e.variable.speed_of_sound = water.sound_speed;
+  // The Doppler shift measures speed in units of the sound speed: a piston head reports
+  // v_true x c_assumed / c_true.
+  const double c_assumed = assumedSoundSpeed(water.temperature, std::max(0.0, -origin.z()));
+  const double sound_speed_scale = c_assumed / water.sound_speed;
+  e.variable.speed_of_sound = c_assumed;
   e.variable.transducer_depth = std::max(0.0, -origin.z());
   double heading = M_PI / 2.0 - yawOf(st.orientation);  // compass, clockwise from north
   heading = std::fmod(heading + 4.0 * M_PI, 2.0 * M_PI);
@@ -80,7 +91,7 @@ pd0::Ensemble DvlModel::ping(const Truth& truth, const LakeWorld& world, const F
   const Eigen::Vector3d left = rot * Eigen::Vector3d::UnitY();
   e.variable.pitch = std::asin(std::max(-1.0, std::min(1.0, fwd.z())));
   e.variable.roll = -std::asin(std::max(-1.0, std::min(1.0, left.z())));  // starboard down +
-  e.variable.salinity = water.salinity;
+  e.variable.salinity = config_.salinity;  // the ES setting the instrument works with
   e.variable.temperature = water.temperature;
   e.variable.has_pressure = true;
   e.variable.pressure = water.pressure - WaterColumn::kAtmosphere;
@@ -111,9 +122,15 @@ pd0::Ensemble DvlModel::ping(const Truth& truth, const LakeWorld& world, const F
   if (faults.active(Fault::kDvlBubbles)) {
     noise = std::hypot(noise, config_.bubbles_velocity_noise);
   }
+  // The head's axes are the DVL frame turned by the mounting's misalignment.
+  const Eigen::Matrix3d misaligned =
+      (Eigen::AngleAxisd(config_.misalignment.z(), Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(config_.misalignment.y(), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(config_.misalignment.x(), Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   const Eigen::Vector3d v =
-      (st.linear_velocity + st.angular_velocity.cross(config_.mount)) *
-          (1.0 + config_.scale_factor_bias) +
+      misaligned.transpose() * (st.linear_velocity + st.angular_velocity.cross(config_.mount)) *
+          ((1.0 + config_.scale_factor_bias) * sound_speed_scale) +
       Eigen::Vector3d(gauss(rng_, noise), gauss(rng_, noise), gauss(rng_, noise));
   if (good >= 3) {
     // Ship axes (1 starboard, 2 forward, 3 up), velocity of the bottom relative to the DVL.

@@ -36,6 +36,22 @@ double UsblModel::deliveryDelay() {
   return std::uniform_real_distribution<double>(config_.delay_min, config_.delay_max)(delay_rng_);
 }
 
+void UsblModel::queue(double made_at, std::string sentence) {
+  const double send = made_at + deliveryDelay();
+  // Delays are drawn independently; the transceiver still sends in the order it made the fixes.
+  pending_.emplace_back(pending_.empty() ? send : std::max(send, pending_.back().first),
+                        std::move(sentence));
+}
+
+std::vector<std::string> UsblModel::sentencesDue(double time) {
+  std::vector<std::string> due;
+  while (!pending_.empty() && pending_.front().first <= time + 1e-9) {
+    due.push_back(std::move(pending_.front().second));
+    pending_.pop_front();
+  }
+  return due;
+}
+
 bool UsblModel::fix(const Truth& truth, const LakeWorld& world, const FaultSet& faults,
                     psimssb::UsblFix* out, Eigen::Vector3d* truth_relative) {
   const auto& transponders = world.transponders();

@@ -290,17 +290,15 @@ class DeviceEmulatorsRos {
   // (the sentence carries the time of validity).
   void sendUsbl() {
     const Truth t = now();
-    while (!usbl_pending_.empty() && usbl_pending_.front().first <= t.time + 1e-9) {
-      usbl_sender_->send(usbl_pending_.front().second);
-      usbl_pending_.pop_front();
+    for (const std::string& sentence : usbl_->sentencesDue(t.time)) {
+      usbl_sender_->send(sentence);
     }
     if (!have_truth_ || !usbl_->due(t.time)) {
       return;
     }
     endurance_driver::protocol::psimssb::UsblFix fix;
     if (usbl_->fix(t, *world_, faults_, &fix)) {
-      usbl_pending_.emplace_back(t.time + usbl_->deliveryDelay(),
-                                 endurance_driver::protocol::psimssb::encode(fix));
+      usbl_->queue(t.time, endurance_driver::protocol::psimssb::encode(fix));
     }
   }
   // The sonde where the winch has put it now; counts its touches of the floor (a touch is a
@@ -402,7 +400,6 @@ class DeviceEmulatorsRos {
   std::unique_ptr<AhrsModel> ahrs_;
   std::unique_ptr<DvlModel> dvl_;
   std::unique_ptr<UsblModel> usbl_;
-  std::deque<std::pair<double, std::string>> usbl_pending_;  // (send time [s], sentence)
   std::unique_ptr<AltimeterModel> altimeter_;
   std::unique_ptr<SondeModel> sonde_;
   std::unique_ptr<SpoolerModel> spooler_;

@@ -39,6 +39,19 @@ struct AhrsConfig {
   double heading_bias = 0.0, heading_noise = 0.0, attitude_noise = 0.0;  // [rad]
   double gyro_noise = 0.0, gyro_bias = 0.0;                              // [rad/s]
   double accel_noise = 0.0;                                              // [m/s^2]
+  // Heading errors that do not cancel on a closed path (optional fields, 0 = none), each scaled
+  // by `heading_error_level` (the one calibration of the simulated dead reckoning):
+  // deviation = one_cycle sin(psi + phi1) + two_cycle sin(2 psi + phi2) of the true heading psi
+  // (residual hard- and soft-iron deviation after calibration), phases drawn per seed; a slowly
+  // varying part, first-order Gauss-Markov of stationary 1-sigma `heading_wander` and time
+  // constant `heading_wander_tau`.
+  double heading_deviation_one_cycle = 0.0, heading_deviation_two_cycle = 0.0;  // [rad]
+  double heading_wander = 0.0;         // [rad]
+  double heading_wander_tau = 600.0;   // [s]
+  double heading_error_level = 1.0;    // [-]
+  // Gyro bias instability: first-order Gauss-Markov added to the constant bias, per axis.
+  double gyro_bias_instability = 0.0;  // [rad/s]
+  double gyro_bias_tau = 300.0;        // [s]
 };
 
 struct DvlConfig {
@@ -49,6 +62,16 @@ struct DvlConfig {
   double velocity_noise = 0.0, scale_factor_bias = 0.0, range_noise = 0.0;
   double min_range = 0.7, max_range = 90.0;  // [m] altitude window of bottom track
   double bubbles_dropout = 0.6, bubbles_velocity_noise = 0.05;
+  // The sound speed the instrument assumes (optional fields): `sound_speed` > 0 is a fixed
+  // setting (RDI EC command); 0 computes it from the transducer's temperature, the depth and the
+  // configured `salinity` (EZ/ES commands), as a Workhorse does. Its velocities scale by
+  // c_assumed / c_true, c_true the lake's at the transducer; PD0 reports c_assumed and the
+  // salinity setting.
+  double sound_speed = 0.0;  // [m/s]
+  double salinity = 0.0;     // [PSU]
+  // DVL head against the AHRS (base_link): roll, pitch, yaw [rad] of the misalignment the
+  // mounting leaves (optional, 0 = none).
+  Eigen::Vector3d misalignment = Eigen::Vector3d::Zero();
 };
 
 struct DepthSensorConfig {
@@ -186,7 +209,22 @@ class AhrsModel {
  private:
   AhrsConfig config_;
   std::mt19937 rng_;
+  // The slowly varying errors draw from their own generator, so the white noise sequence does not
+  // depend on whether they are configured.
+  std::mt19937 systematic_rng_;
   Eigen::Vector3d gyro_bias_;
+  Eigen::Vector3d gyro_bias_wander_ = Eigen::Vector3d::Zero();
+  double phase_one_cycle_ = 0.0, phase_two_cycle_ = 0.0;  // [rad]
+  double heading_wander_ = 0.0;                           // [rad]
+  double last_time_ = 0.0;
+  bool started_ = false;
+
+ public:
+  // The heading error [rad] of the sample at `time` for the true ENU yaw `yaw` (constant bias,
+  // deviation and wander; no white noise), advancing the slowly varying parts to `time`.
+  double systematicHeadingError(double time, double yaw);
+  // The current bias-instability part of the gyro bias [rad/s] (after the last sample).
+  const Eigen::Vector3d& gyroBiasWander() const { return gyro_bias_wander_; }
 };
 
 // PD0 bottom-track ensembles in ship coordinates (RDI: bottom velocity relative to the DVL,
@@ -209,6 +247,11 @@ class DvlModel {
   DvlConfig config_;
   std::mt19937 rng_;
   std::uint32_t ensemble_ = 0;
+
+ public:
+  // [m/s] the sound speed the instrument assumes for water at `temperature` [degC] and `depth` [m]
+  // (the fixed setting, or computed with the salinity setting).
+  double assumedSoundSpeed(double temperature, double depth) const;
 };
 
 // Digiquartz pressure replies (P4 continuous) for one of the depth sensors.
@@ -245,11 +288,16 @@ class UsblModel {
   // The processing delay of the fix just made [s]: it is sent that long after its time of
   // validity (the time its sentence carries).
   double deliveryDelay();
+  // The transceiver's output queue: a sentence made at `made_at` [s] leaves after a processing
+  // delay (deliveryDelay()); sentencesDue returns, in order, those whose send time has come.
+  void queue(double made_at, std::string sentence);
+  std::vector<std::string> sentencesDue(double time);
 
  private:
   UsblConfig config_;
   std::mt19937 rng_;
   std::mt19937 delay_rng_;
+  std::deque<std::pair<double, std::string>> pending_;  // (send time [s], sentence)
   double next_time_ = -1.0;
   std::size_t next_transponder_ = 0;
 };
