@@ -1,8 +1,11 @@
 // Navigation over randomized simulated missions, end to end in one process (MissionHarness:
 // dynamics, the emulators' protocol bytes, the drivers' parsers, the filter, guidance, control),
 // the acceptance of the navigation issue. Prints:
-//   BENCH nav_dr_cep50_pct_distance <v> %    median DR-only return-to-hole error / distance,
-//                                            20 out-and-backs of 1-2.5 km, random bearings
+//   BENCH nav_dr_cep50_pct_distance <v> %    median DR-only return-to-hole error / distance
+//                                            over the paper's kind of mission mix: 20 grid
+//                                            profiling missions of 1-2.5 km (4-8 points of a
+//                                            100 m grid, a rest under the ice at each) and 20
+//                                            out-and-backs of 1-2.5 km on random bearings
 //   BENCH nav_aided_return_cep50_m <v> m     median aided return error, 20 missions of 1.8 km
 //   BENCH nav_aided_return_p95_m <v> m       95th percentile of the same
 //   BENCH nav_glacier_aided_minus_dr_m <v> m worst (aided - DR) return error over 6 missions
@@ -30,8 +33,11 @@
 //                                            missions; 50 m range bins, weighted least squares):
 //                                            seed figure 2(b) as a check of the simulator
 //   BENCH nav_missions_sim_hours <v> h       simulated time behind these figures
-// Usage: bench_nav_missions [--missions N] [--threads T] [--seed S]   (defaults 20 and 2; --seed
-// runs only that seed's missions; BENCH_NAV_TRACE=1 prints their error traces)
+// Usage: bench_nav_missions [--missions N] [--threads T] [--seed S] [--calibration] [--dr-only]
+// (defaults 20 and 2; --seed runs only that seed's missions; BENCH_NAV_TRACE=1 prints their error
+// traces; --calibration draws other missions and seeds, the set the simulated lake's dead
+// reckoning was calibrated on, so the figures printed by default are measured on missions the
+// calibration never saw; --dr-only runs only the dead-reckoning mix)
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -84,11 +90,53 @@ bool randomOutAndBack(const MissionHarness& h, double range, std::mt19937& rng, 
   return false;
 }
 
+// A grid profiling mission as the paper's: from the hole to 4-8 points of a 100 m grid (nearest
+// first), a rest under the ice at each, and back; 1-2.5 km in all, every leg in 8 m of water and
+// 150 m from the glacier face.
+bool randomGridMission(const MissionHarness& h, std::mt19937& rng, MissionSpec* spec) {
+  std::uniform_int_distribution<int> count(4, 8), cell(-6, 6);
+  for (int attempt = 0; attempt < 2000; ++attempt) {
+    const int n = count(rng);
+    std::vector<Eigen::Vector2d> points;
+    for (int k = 0; k < 4 * n && static_cast<int>(points.size()) < n; ++k) {
+      const Eigen::Vector2d p(100.0 * cell(rng), 100.0 * cell(rng));
+      bool fresh = p.norm() > 1.0;
+      for (const auto& q : points) fresh = fresh && (q - p).norm() > 1.0;
+      if (fresh && h.legInWater(p, p, 8.0, 150.0)) points.push_back(p);
+    }
+    if (static_cast<int>(points.size()) < n) continue;
+    std::vector<endurance_mission::Waypoint> plan;
+    Eigen::Vector2d at(0.0, 0.0);
+    double length = 0.0;
+    bool ok = true;
+    while (!points.empty() && ok) {
+      auto next = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+        return (a - at).norm() < (b - at).norm();
+      });
+      ok = h.legInWater(at, *next, 8.0, 150.0);
+      length += (*next - at).norm();
+      at = *next;
+      plan.push_back({at.x(), at.y(), 5.0, 0.5});
+      points.erase(next);
+    }
+    ok = ok && h.legInWater(at, {0.0, 0.0}, 8.0, 150.0);
+    length += at.norm();
+    if (!ok || length < 1000.0 || length > 2500.0) continue;
+    plan.push_back({0.0, 0.0, 5.0, 0.5});
+    spec->plan = plan;
+    spec->rest_time = 300.0;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int missions = 20, threads = 2;
   long only_seed = -1;  // --seed N: run only the missions of that seed (for traces)
+  bool calibration = false;
+  bool dr_only = false;  // --dr-only: only the missions of nav_dr_cep50_pct_distance
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--missions") && i + 1 < argc) {
       missions = std::atoi(argv[++i]);
@@ -96,8 +144,12 @@ int main(int argc, char** argv) {
       threads = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       only_seed = std::atol(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--calibration")) {
+      calibration = true;
+    } else if (!std::strcmp(argv[i], "--dr-only")) {
+      dr_only = true;
     } else {
-      std::fprintf(stderr, "usage: bench_nav_missions [--missions N] [--threads T] [--seed S]\n");
+      std::fprintf(stderr, "usage: bench_nav_missions [--missions N] [--threads T] [--seed S] [--calibration] [--dr-only]\n");
       return 2;
     }
   }
@@ -108,22 +160,26 @@ int main(int argc, char** argv) {
   }
   try {
     const MissionHarness harness(CONFIG_DIR, NAV_FILTER_YAML);
-    std::mt19937 rng(20261212);
+    std::mt19937 rng(calibration ? 20081201 : 20261212);
+    const unsigned seed_base = calibration ? 50000 : 0;
     std::vector<Job> jobs;
     std::uniform_real_distribution<double> dr_range(500.0, 1250.0);  // 1-2.5 km missions
     for (int i = 0; i < missions; ++i) {
       Job j{"dr", {}, {}};
-      j.spec.seed = 1000 + i;
+      j.spec.seed = seed_base + 1000 + i;
       if (randomOutAndBack(harness, dr_range(rng), rng, &j.spec)) jobs.push_back(j);
       Job a{"aided", {}, {}};
-      a.spec.seed = 2000 + i;
+      a.spec.seed = seed_base + 2000 + i;
       if (randomOutAndBack(harness, 900.0, rng, &a.spec)) jobs.push_back(a);
+      Job grid{"grid", {}, {}};
+      grid.spec.seed = seed_base + 4000 + i;
+      if (randomGridMission(harness, rng, &grid.spec)) jobs.push_back(grid);
     }
     // Along the glacier face: west from the hole to 60 m off the face, then back.
     const int glacier_missions = std::max(1, missions * 3 / 10);
     for (int i = 0; i < glacier_missions; ++i) {
       Job g{"glacier", {}, {}};
-      g.spec.seed = 3000 + i;
+      g.spec.seed = seed_base + 3000 + i;
       const double y = -300.0 + 600.0 * (i + 0.5) / glacier_missions;  // spread along the face
       Eigen::Vector2d far(0.0, y);
       for (double x = 0.0; x > -1400.0; x -= 5.0) {
@@ -137,7 +193,7 @@ int main(int argc, char** argv) {
     // glacier missions again without the USBL multipath.
     const std::size_t planned = jobs.size();
     for (std::size_t k = 0; k < planned; ++k) {
-      if (jobs[k].kind == "dr") continue;
+      if (jobs[k].kind == "dr" || jobs[k].kind == "grid") continue;
       Job one = jobs[k];
       one.kind += "1";
       one.spec.transponders = 1;
@@ -148,6 +204,11 @@ int main(int argc, char** argv) {
         clean.spec.usbl_multipath = false;
         jobs.push_back(clean);
       }
+    }
+    if (dr_only) {
+      jobs.erase(std::remove_if(jobs.begin(), jobs.end(),
+                                [](const Job& j) { return j.kind != "dr" && j.kind != "grid"; }),
+                 jobs.end());
     }
     if (only_seed >= 0) {
       jobs.erase(std::remove_if(jobs.begin(), jobs.end(),
@@ -165,6 +226,7 @@ int main(int argc, char** argv) {
     }
     for (auto& t : pool) t.join();
 
+    std::vector<double> dr_pct_out_and_back, dr_pct_grid;
     std::vector<double> dr_pct, aided_err, aided_err1, max_err, max_err1, nees_aided, nees_aided1;
     // Multipath cost: each glacier mission against its clean twin (same seed).
     double mp_cost = -1e9, mp_cost_max = -1e9;
@@ -186,7 +248,11 @@ int main(int argc, char** argv) {
         ++incomplete;
         continue;
       }
-      if (j.kind == "dr") dr_pct.push_back(100.0 * r.return_error_dr / r.distance);
+      if (j.kind == "dr" || j.kind == "grid") {
+        dr_pct.push_back(100.0 * r.return_error_dr / r.distance);
+        (j.kind == "dr" ? dr_pct_out_and_back : dr_pct_grid)
+            .push_back(100.0 * r.return_error_dr / r.distance);
+      }
       if (j.kind == "aided") aided_err.push_back(r.return_error_aided);
       if (j.kind == "aided1") aided_err1.push_back(r.return_error_aided);
       if (j.kind == "glacier") {
@@ -221,6 +287,9 @@ int main(int argc, char** argv) {
     if (incomplete > 0) {
       std::fprintf(stderr, "bench_nav_missions: %u missions did not complete\n", incomplete);
     }
+    std::fprintf(stderr, "DR CEP50: out-and-backs %.4f %% (%zu), grid missions %.4f %% (%zu)\n",
+                 percentile(dr_pct_out_and_back, 0.5), dr_pct_out_and_back.size(),
+                 percentile(dr_pct_grid, 0.5), dr_pct_grid.size());
     std::printf("BENCH nav_dr_cep50_pct_distance %.4f %%\n", percentile(dr_pct, 0.5));
     std::printf("BENCH nav_aided_return_cep50_m %.3f m\n", percentile(aided_err, 0.5));
     std::printf("BENCH nav_aided_return_p95_m %.3f m\n", percentile(aided_err, 0.95));

@@ -121,7 +121,6 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
     usbl_config.multipath_offset = 0.0;
   }
   emu::UsblModel usbl(usbl_config, seed + 3);
-  std::deque<std::pair<double, std::string>> usbl_pending;  // (send time [s], sentence)
   const drv::protocol::psimssb::FixTiming usbl_timing;      // config/drivers.yaml's usbl timing
   std::vector<emu::DepthModel> depth;
   for (std::size_t i = 0; i < sensors_.depth.sensors.size() && i < 2; ++i) {
@@ -166,6 +165,7 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
 
   double next_ahrs = 0.0, next_dvl = 0.0, next_depth = 0.0, next_usbl = 0.0, next_control = 0.0;
   double done_time = -1.0, next_trace = 0.0;
+  double rest_until = -1.0, rest_heading = 0.0;  // a rest under the ice at a waypoint
   Eigen::Vector2d last_xy = sim.state().position.head<2>();
   bool nav_started = false;
 
@@ -224,8 +224,7 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
     if (t + 1e-9 >= next_usbl) {
       next_usbl += 0.1;  // the emulator node checks every 0.1 s whether a fix is due
       // As the emulator node: sent after its processing delay; stamped as the USBL driver does.
-      while (!usbl_pending.empty() && usbl_pending.front().first <= t + 1e-9) {
-        const std::string& sentence = usbl_pending.front().second;
+      for (const std::string& sentence : usbl.sentencesDue(t)) {
         std::vector<drv::protocol::psimssb::UsblFix> out;
         psimssb.feed(reinterpret_cast<const std::uint8_t*>(sentence.data()), sentence.size(), out);
         for (const auto& f : out) {
@@ -237,14 +236,13 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
           }
           ++result.usbl_frames;
         }
-        usbl_pending.pop_front();
       }
       drv::protocol::psimssb::UsblFix fix;
       Eigen::Vector3d fix_truth;
       if (usbl.due(t) && usbl.fix(truth, *world, faults, &fix, &fix_truth)) {
         // The fix against the truth at its time of validity (heading-up X, Y; slant range).
         result.usbl_errors.push_back({fix_truth.norm(), fix.x - fix_truth.x(), fix.y - fix_truth.y()});
-        usbl_pending.emplace_back(t + usbl.deliveryDelay(), drv::protocol::psimssb::encode(fix));
+        usbl.queue(t, drv::protocol::psimssb::encode(fix));
       }
     }
     if (t + 1e-9 >= next_control) {
@@ -260,7 +258,17 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
             2.0 * (s.orientation.w() * s.orientation.z() + s.orientation.x() * s.orientation.y()),
             1.0 - 2.0 * (s.orientation.y() * s.orientation.y() +
                          s.orientation.z() * s.orientation.z()));
-        const endurance_mission::Setpoint sp = follower.update(s.position.head<2>(), yaw);
+        const std::size_t reached = follower.index();
+        endurance_mission::Setpoint sp = follower.update(s.position.head<2>(), yaw);
+        if (follower.index() > reached && !follower.done() && spec.rest_time > 0.0) {
+          rest_until = t + spec.rest_time;
+          rest_heading = yaw;
+        }
+        if (t < rest_until) {
+          sp = endurance_mission::Setpoint();  // idle depth: floats up to the ice
+          sp.heading_mode = endurance_mission::Setpoint::HeadingMode::kHold;
+          sp.heading = rest_heading;
+        }
         const Eigen::VectorXd u = controller.update(sp, est, control_dt);
         sim.setThrustCommand(std::vector<double>(u.data(), u.data() + u.size()));
         const Eigen::Vector2d err = s.position.head<2>() - sim.state().position.head<2>();
@@ -287,6 +295,10 @@ MissionResult MissionHarness::run(const MissionSpec& spec) const {
     }
     sim.step();
     const Eigen::Vector2d xy = sim.state().position.head<2>();
+    if (follower.index() > 0) {
+      result.min_depth_below_ice = std::min(
+          result.min_depth_below_ice, -sim.state().position.z() - world->iceDraftAt(xy.x(), xy.y()));
+    }
     result.distance += (xy - last_xy).norm();
     last_xy = xy;
   }

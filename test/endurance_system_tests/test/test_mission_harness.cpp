@@ -42,6 +42,25 @@ TEST(MissionHarness, OutAndBackReturnsToTheHole) {
   EXPECT_EQ(r.wall_contacts, 0u);
 }
 
+TEST(MissionHarness, RestsUnderTheIceAtEveryPointButTheLast) {
+  MissionSpec spec;
+  spec.plan = {{60.0, 0.0, 5.0, 0.5}, {60.0, 60.0, 5.0, 0.5}, {0.0, 0.0, 5.0, 0.5}};
+  spec.seed = 17;
+  const MissionResult transit = harness().run(spec);
+  spec.rest_time = 120.0;
+  const MissionResult rests = harness().run(spec);
+  ASSERT_TRUE(transit.completed && rests.completed);
+  // Two rests of 120 s at the first two points: the mission is about 240 s longer.
+  EXPECT_GT(rests.duration - transit.duration, 0.9 * 2.0 * 120.0);
+  EXPECT_LT(rests.duration - transit.duration, 2.0 * 120.0 + 120.0);
+  // In transit the vehicle stays at 5 m, 1.8 m under the 3.2 m ice; resting it floats up to it.
+  EXPECT_GT(transit.min_depth_below_ice, 1.0);
+  EXPECT_LT(rests.min_depth_below_ice, transit.min_depth_below_ice - 0.5);
+  EXPECT_EQ(rests.bottom_contacts, 0u);
+  EXPECT_EQ(rests.wall_contacts, 0u);
+  EXPECT_LT(rests.return_error_aided, 1.5);
+}
+
 TEST(MissionHarness, SameSeedSameMission) {
   MissionSpec spec;
   spec.plan = endurance_mission::outAndBack(40.0, M_PI / 2.0, 5.0, 0.5);

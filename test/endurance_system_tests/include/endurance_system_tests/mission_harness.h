@@ -35,6 +35,9 @@ struct MissionSpec {
   // the same random draws, so a mission with and without it differs only by the multipath)
   bool usbl_multipath = true;
   std::size_t transponders = 0;  // deploy the world's first N transponders only (0 = all)
+  // [s] rest at every waypoint but the last, as at a grid point's cast: thrusters idle, the
+  // vehicle floats up against the ice and stays there, heading held, then dives to the next leg
+  double rest_time = 0.0;
 };
 
 struct MissionResult {
@@ -49,6 +52,9 @@ struct MissionResult {
   double max_error_aided = 0.0;    // [m] over the mission
   double max_error_dr = 0.0;       // [m] over the mission, the DR-only twin
   double final_hole_distance = 0;  // [m] true final distance from the hole axis
+  // [m] the least depth of base_link below the ice underside once the vehicle has left the
+  // hole's first leg (a rest brings it up against the ice: about the hull's half height)
+  double min_depth_below_ice = 1e9;
   unsigned fixes_accepted = 0;
   unsigned fixes_rejected = 0;
   double heading_error = 0.0;  // [rad] the aided filter's final heading-error estimate
