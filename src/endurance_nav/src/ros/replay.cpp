@@ -114,7 +114,16 @@ void readEvents(rosbag::Bag* bag, const ReplayOptions& o, const Mounting& mounti
   try {
     EventBatch batch;
     batch.reserve(kBatch);
-    rosbag::View view(*bag);
+    // Only the connections of the filter's topics (a mission bag's raw device bytes, images and
+    // the rest are most of its messages).
+    const std::vector<std::string> wanted = {o.imu_topic,       o.dvl_topic,  o.depth_fwd_topic,
+                                             o.depth_aft_topic, o.usbl_topic, o.truth_topic};
+    rosbag::View view(*bag, [&wanted](const rosbag::ConnectionInfo* c) {
+      for (const std::string& w : wanted) {
+        if (!w.empty() && endsWith(c->topic, w)) return true;
+      }
+      return false;
+    });
     for (const auto& m : view) {
       const std::string& topic = m.getTopic();
       if (endsWith(topic, o.imu_topic)) {
