@@ -24,14 +24,21 @@ water:
   # profile_depths: [0.0, 12.0, 20.0, 40.0]            # [m] strictly increasing
   # profile_densities: [1000.0, 1000.5, 1080.0, 1110.0]  # [kg/m^3] (fresh lens over brine)
 odom:
-  accel_noise: 0.02          # [m/s^2/sqrt(Hz)]
+  # The process model is the instruments' error budget (datasheets and the paper), not the
+  # simulator's parameters:
+  accel_noise: 0.02          # [m/s^2/sqrt(Hz)] 3DM-GX5-25 noise density (25 ug/rtHz) plus the
+                             # tilt leak of its 0.25 deg attitude error into the horizontal (0.04 m/s^2)
   accel_bias_walk: 0.0002    # [m/s^2/sqrt(s)]
-  dvl_sigma: 0.003           # [m/s]
-  dvl_sigma_scale: 0.003     # [-]
-  # [-] DR 1-sigma per distance at 1 km beyond the heading and scale errors the USBL aiding
-  # estimates (usbl/heading_error_*, usbl/scale_error_*): heading-dependent compass deviation,
-  # sound-speed changes. The DR spec's 0.2 % is mostly those two constant errors.
-  drift_fraction: 0.0005
+  dvl_sigma: 0.003           # [m/s] Workhorse Navigator 600 kHz bottom-track single-ping precision
+  # [-] speed-proportional: the datasheet's +-0.2 % long-term accuracy and the sound speed of the
+  # fresh-water setting (ES0) in the lake's 0.4-2.5 PSU fresh lens (0.04-0.2 %), in quadrature
+  dvl_sigma_scale: 0.003
+  # [-] DR 1-sigma (radial) per distance at 1 km beyond the constant heading and scale errors the
+  # USBL aiding estimates (usbl/heading_error_*, usbl/scale_error_*): what is left of dead
+  # reckoning after them is the heading-dependent compass deviation and the AHRS's slow heading
+  # wander, which the paper measured as a 50 % CEP of 0.1 % of distance travelled: radial RMS
+  # = 1.2 x CEP50 for a circular error, so 0.0012.
+  drift_fraction: 0.0012
 dvl:
   min_altitude: 0.5          # [m] DVL minimum range
   max_altitude: 100.0        # [m]
@@ -47,7 +54,10 @@ usbl:
   # Systematic dead-reckoning errors estimated with the offset (0 = not estimated):
   heading_error_sigma: 0.05  # [rad] prior 1-sigma of the AHRS heading error, 0..0.5 (~3 deg near
                              # the south magnetic pole)
-  heading_error_walk: 1.0e-5 # [rad/sqrt(s)] 0..0.01
+  # [rad/sqrt(s)] 0..0.01: the heading error's change the aiding must follow, a magnetic AHRS's
+  # slow wander and the deviation's change at each turn: about 0.2 deg in 10 min of a heading
+  # accurate to 0.1 % of distance (0.0035 rad / sqrt(600 s))
+  heading_error_walk: 1.4e-4
   heading_error_min_lever: 100.0  # [m] 0..1e5: only fixes of a transponder this far from the
                              # start update the heading error (nearer it is not observable)
   scale_error_sigma: 0.003   # [-] prior 1-sigma of the DVL scale error, 0..0.1 (datasheet +-0.2 %

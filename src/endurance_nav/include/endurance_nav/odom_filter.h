@@ -33,7 +33,7 @@ struct OdomFilterConfig {
   double dvl_sigma_scale = 0.003;       // [-] speed-proportional part
   // [-] 1-sigma DR drift per distance at the reference, beyond the heading and scale errors that
   // UsblAiding estimates as states
-  double drift_fraction = 0.0005;
+  double drift_fraction = 0.0012;
   double drift_reference_distance = 1000.0;  // [m]
   double dvl_gate_chi2 = 16.27;              // 3 dof, 99.9 %
   int dvl_max_rejects = 10;                  // consecutive gate failures before a forced re-lock

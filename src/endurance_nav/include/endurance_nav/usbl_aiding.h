@@ -61,7 +61,7 @@ struct UsblConfig {
   double max_range = 2000.0;                                     // [m]
   // Systematic dead-reckoning errors estimated as states (section 2); 0 = not estimated.
   double heading_error_sigma = 0.05;  // [rad] prior 1-sigma of the AHRS heading error (~3 deg)
-  double heading_error_walk = 1e-5;   // [rad/sqrt(s)] its slow change
+  double heading_error_walk = 1.4e-4;  // [rad/sqrt(s)] its slow change
   // [m] a fix updates the heading error only when its transponder lies at least this far from
   // the estimated start (the lever A = T - c of section 2): nearer, the heading error is not
   // observable (a heading-up fix is rotated as dead reckoning is), and a lever of the start
