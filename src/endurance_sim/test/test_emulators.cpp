@@ -55,6 +55,29 @@ double stdOf(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+// Loads a copy of sim_sensors.yaml with `from` replaced by `to`: refused with a ConfigError whose
+// message holds every one of `expected`.
+void expectRefused(const std::string& from, const std::string& to,
+                   const std::vector<std::string>& expected) {
+  const std::string bad = "/tmp/endurance_sim_bad_sensors.yaml";
+  std::ifstream in(test::configDir() + "/sim_sensors.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  std::ofstream(bad) << text;
+  try {
+    EmulatorConfig::load(bad);
+    ADD_FAILURE() << "expected ConfigError for " << to;
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    for (const std::string& x : expected) {
+      EXPECT_NE(m.find(x), std::string::npos) << m;
+    }
+  }
+  std::remove(bad.c_str());
+}
+
 TEST(EmulatorConfig, LoadsAndValidates) {
   const EmulatorConfig c = config();
   EXPECT_EQ(c.depth.sensors.size(), 2u);
@@ -63,38 +86,9 @@ TEST(EmulatorConfig, LoadsAndValidates) {
   EXPECT_DOUBLE_EQ(c.usbl.horizontal_sigma_base, 0.9);
   EXPECT_DOUBLE_EQ(c.usbl.horizontal_sigma_factor, 0.019);
   // A broken copy: the DVL port is a word.
-  const std::string bad = "/tmp/endurance_sim_bad_sensors.yaml";
-  std::ifstream in(test::configDir() + "/sim_sensors.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t at = text.find("port: 5102");
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, 10, "port: five");
-  std::ofstream(bad) << text;
-  try {
-    EmulatorConfig::load(bad);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'dvl.port'"), std::string::npos) << m;
-    EXPECT_NE(m.find("got 'five'"), std::string::npos) << m;
-  }
-  std::remove(bad.c_str());
+  expectRefused("port: 5102", "port: five", {"'dvl.port'", "got 'five'"});
   // A fixed DVL sound speed outside the instrument's setting range.
-  std::ifstream in2(test::configDir() + "/sim_sensors.yaml");
-  std::string text2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
-  const std::size_t at2 = text2.find("  sound_speed: 0.0");
-  ASSERT_NE(at2, std::string::npos);
-  text2.replace(at2, 18, "  sound_speed: 1300");
-  std::ofstream(bad) << text2;
-  try {
-    EmulatorConfig::load(bad);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'dvl.sound_speed'"), std::string::npos) << m;
-    EXPECT_NE(m.find("1400..1600"), std::string::npos) << m;
-  }
-  std::remove(bad.c_str());
+  expectRefused("  sound_speed: 0.0", "  sound_speed: 1300", {"'dvl.sound_speed'", "1400..1600"});
 }
 
 TEST(Ahrs, HeadingDeviationFollowsTheTrueHeadingInOneAndTwoCycles) {
