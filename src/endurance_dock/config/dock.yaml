@@ -18,6 +18,12 @@ descend_depth: 8.0        # [m, (ice_depth, 1000]] DESCEND default stop depth
 search_speed: 0.3         # [m/s, (0, 3]] along the spiral
 waypoint_tolerance: 0.4   # [m, (0, 10]]
 lost_timeout: 3.0         # [s, (0, 600]] light unseen this long: search again, or abort in the hole
+max_light_age: 1.2        # [s, (0, 60]] a light_target whose last observation is older is stale:
+                          # no light (the detector's max_age 1 s + latency); lost_timeout runs
+                          # from the last observation
+camera_height: 0.85       # [m, [-5, 5]] camera_up_link above base_link (endurance.urdf)
+hull_top: 0.8             # [m, [0, 5]] hull top above base_link: lateral_sigma counts while it is
+                          # above the ice underside (inside the hole)
 spiral:
   camera_fov: 0.8         # [rad, (0.01, 3)] smallest full field of view of the upward camera
   overlap: 0.25           # [0, 0.9] footprint share seen again by the next arm

@@ -14,3 +14,5 @@ max_size_ratio: 2.0     # [1..100] edges joining sizes more different than this 
 min_run: 0.1            # [s, 0..1] shorter seen/unseen runs are flicker, not blinks
 score_threshold: 4      # [1..1000] seen/unseen transitions that make a blinking light
 max_tracks: 64          # [1..1024]
+max_age: 1.0            # [s, 0.05..10] a track unobserved longer is not reported (stale): longer
+                        # than the dark phase of the slowest blink (0.625 s at 0.8 Hz) + a 6 Hz frame

@@ -1,5 +1,7 @@
 #include "endurance_dock/docking_state_machine.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -47,6 +49,12 @@ std::string DockParams::validate() const {
     os << "waypoint_tolerance = " << waypoint_tolerance << " m is outside (0, 10]";
   } else if (!(lost_timeout > 0.0) || !(lost_timeout <= 600.0)) {
     os << "lost_timeout = " << lost_timeout << " s is outside (0, 600]";
+  } else if (!(max_light_age > 0.0) || !(max_light_age <= 60.0)) {
+    os << "max_light_age = " << max_light_age << " s is outside (0, 60]";
+  } else if (!(camera_height >= -5.0) || !(camera_height <= 5.0)) {
+    os << "camera_height = " << camera_height << " m is outside [-5, 5]";
+  } else if (!(hull_top >= 0.0) || !(hull_top <= 5.0)) {
+    os << "hull_top = " << hull_top << " m is outside [0, 5]";
   }
   return os.str();
 }
@@ -155,6 +163,28 @@ DockCommand DockingStateMachine::centreOnLight(const DockInput& in) {
   return cmd;
 }
 
+Eigen::Vector2d DockingStateMachine::offsetFromLight(const DockInput& in, const DockParams& p) {
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(in.yaw, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(in.pitch, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(in.roll, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  // Line of sight in base_link: optical x = base +y, optical y = base -x (mount_yaw = 0), then
+  // the image top turned by mount_yaw about base_link z.
+  const Eigen::Vector3d d_base(-std::tan(in.theta_y), std::tan(in.theta_x), 1.0);
+  const double c = std::cos(p.lateral.mount_yaw), s = std::sin(p.lateral.mount_yaw);
+  const Eigen::Vector3d d_mount(c * d_base.x() - s * d_base.y(), s * d_base.x() + c * d_base.y(),
+                                1.0);
+  const Eigen::Vector3d d = r * d_mount;
+  const Eigen::Vector3d cam = r * Eigen::Vector3d(0.0, 0.0, p.camera_height);  // from base_link
+  const double rise = -p.light_depth - (-in.depth + cam.z());  // [m] light above the camera
+  if (!(d.z() > 1e-6) || !(rise > 0.0)) {
+    return Eigen::Vector2d(std::nan(""), std::nan(""));
+  }
+  const double k = rise / d.z();
+  return -(cam.head<2>() + k * d.head<2>());
+}
+
 double DockingStateMachine::lateralSigma() const {
   return n_offset_ > 0 ? std::sqrt(sum_sq_offset_ / n_offset_) : 0.0;
 }
@@ -167,15 +197,19 @@ DockCommand DockingStateMachine::step(const DockInput& in) {
     abort(AbortCause::kLost, "vehicle state became non-finite: hovering");
     return hover(in);
   }
-  if (in.light_found) {
-    last_seen_ = in.stamp;
+  // A stale answer (the track's last observation too old) is no light; the lost timer runs from
+  // the last observation, not from the last answer.
+  const bool light = in.light_found && std::isfinite(in.light_age) && in.light_age >= 0.0 &&
+                     in.light_age <= params_.max_light_age;
+  if (light) {
+    last_seen_ = std::max(last_seen_, in.stamp - in.light_age);
   }
   const bool lost = in.stamp - last_seen_ > params_.lost_timeout;
   const bool in_hole = in.depth < params_.ice_depth;
 
   switch (state_) {
     case DockState::kSearch: {
-      if (in.light_found) {
+      if (light) {
         state_ = DockState::kTrack;
         hold_depth_ = in.depth;
         lateral_.reset();
@@ -229,7 +263,7 @@ DockCommand DockingStateMachine::step(const DockInput& in) {
         abort(AbortCause::kLost, os.str());
         return hover(in);
       }
-      if (!in.light_found) {
+      if (!light) {
         return hover(in);  // blink gap or brief drop: hold still, keep the tracker's memory
       }
       const bool centred =
@@ -268,7 +302,7 @@ DockCommand DockingStateMachine::step(const DockInput& in) {
         abort(AbortCause::kLost, os.str());
         return hover(in);
       }
-      if (!in.light_found) {
+      if (!light) {
         // Between blinks the tracker still reports the light; a real gap: hold, no heave.
         hold_depth_ = in.depth;
         DockCommand cmd = hover(in);
@@ -278,11 +312,13 @@ DockCommand DockingStateMachine::step(const DockInput& in) {
         return cmd;
       }
       DockCommand cmd = centreOnLight(in);
-      const double range = in.depth - params_.light_depth;  // [m] camera below the light
-      if (range > 0.0) {
-        const double off = range * std::hypot(std::tan(in.theta_x), std::tan(in.theta_y));
-        sum_sq_offset_ += off * off;
-        ++n_offset_;
+      // Inside the hole only: the hull top above the ice underside, where the clearance is.
+      if (in.depth - params_.hull_top < params_.ice_depth) {
+        const Eigen::Vector2d off = offsetFromLight(in, params_);
+        if (off.allFinite()) {
+          sum_sq_offset_ += off.squaredNorm();
+          ++n_offset_;
+        }
       }
       if (ascend) {
         const bool centred =

@@ -31,6 +31,8 @@ std::string TrackerParams::validate() const {
     os << "edge_margin = " << edge_margin << " px is outside [0, 1000]";
   } else if (max_tracks < 1 || max_tracks > 1024) {
     os << "max_tracks = " << max_tracks << " is outside [1, 1024]";
+  } else if (!(max_age >= 0.05) || !(max_age <= 10.0)) {
+    os << "max_age = " << max_age << " s is outside [0.05, 10]";
   }
   return os.str();
 }
@@ -152,6 +154,20 @@ int LightTracker::obscured(int ti, const std::vector<Candidate>& rejected) const
     }
   }
   return -1;
+}
+
+bool LightTracker::fresh(const Track& t, double stamp) const {
+  if (t.seen_now) {
+    return true;
+  }
+  const double age = stamp - t.last_seen;
+  if (age > params_.max_age + kStampEpsilon) {
+    return false;
+  }
+  if (t.max_gap > 0.0 && age > t.max_gap + 0.5 * frame_period_ + kStampEpsilon) {
+    return false;  // unobserved longer than any blink gap of this light so far
+  }
+  return t.edge_distance >= params_.edge_margin;  // near the edge: it may have left the view
 }
 
 int LightTracker::score(int ti) const {
@@ -293,6 +309,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.edge_distance = c.edge_distance;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
+      t.max_gap = std::max(t.max_gap, stamp - t.last_seen);
       t.last_seen = stamp;
     }
     const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
@@ -343,7 +360,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   const Track* best = nullptr;
   const Track* current = nullptr;
   for (const Track& t : tracks_) {
-    if (!t.active || t.transitions < params_.score_threshold) {
+    if (!t.active || t.transitions < params_.score_threshold || !fresh(t, stamp)) {
       continue;
     }
     if (best == nullptr || t.transitions > best->transitions ||
@@ -372,6 +389,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   target.theta_y = best->theta_y;
   target.score = best->transitions;
   target.seen_now = best->seen_now;
+  target.age = stamp - best->last_seen;
   return target;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <random>
 
@@ -128,4 +130,104 @@ TEST(DockingStateMachine, PreemptHoversAndBadGoalsAreRejected) {
   DockParams bad;
   bad.surface_depth = 10.0;
   EXPECT_THROW(DockingStateMachine{bad}, std::invalid_argument);
+}
+
+namespace {
+
+// The view angles of the light (hole axis at the origin, light_depth) from a vehicle at
+// base_link (x, y, depth) with roll, pitch, yaw and the camera camera_height above base_link.
+DockInput viewFrom(double x, double y, double depth, double roll, double pitch, double yaw,
+                   const DockParams& p) {
+  DockInput in;
+  in.position = Eigen::Vector2d(x, y);
+  in.depth = depth;
+  in.roll = roll;
+  in.pitch = pitch;
+  in.yaw = yaw;
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  const Eigen::Vector3d cam = Eigen::Vector3d(x, y, -depth) + r * Eigen::Vector3d(0, 0, p.camera_height);
+  const Eigen::Vector3d d = r.transpose() * (Eigen::Vector3d(0.0, 0.0, -p.light_depth) - cam);
+  // Optical frame: x = base +y, y = base -x, z = base +z.
+  in.theta_x = std::atan(d.y() / d.z());
+  in.theta_y = std::atan(-d.x() / d.z());
+  in.light_found = true;
+  return in;
+}
+
+}  // namespace
+
+TEST(DockingStateMachine, AStaleTargetIsTreatedAsLost) {
+  DockParams params;
+  DockingStateMachine sm(params);
+  DockInput in;
+  in.depth = 6.0;
+  in.stamp = 0.0;
+  DockGoal goal;
+  ASSERT_EQ(sm.start(goal, in), "");
+  // Observed now, off centre: TRACK, steering toward it.
+  in.light_found = true;
+  in.light_age = 0.0;
+  in.theta_x = 0.05;
+  in.stamp = 0.1;
+  DockCommand c = sm.step(in);
+  EXPECT_EQ(sm.state(), DockState::kTrack);
+  c = sm.step(in);
+  EXPECT_NE(c.sway, 0.0);
+  // The tracker keeps answering with the same position, its observation growing old.
+  const double observed = in.stamp;
+  bool steered_stale = false;
+  DockState after = sm.state();
+  for (int k = 1; k <= 50 && after == DockState::kTrack; ++k) {
+    in.stamp = observed + 0.1 * k;
+    in.light_age = in.stamp - observed;
+    c = sm.step(in);
+    after = sm.state();
+    if (in.light_age > params.max_light_age && (c.surge != 0.0 || c.sway != 0.0)) {
+      steered_stale = true;
+    }
+  }
+  EXPECT_FALSE(steered_stale);
+  // Lost lost_timeout after the observation (not after the last answer): search again.
+  EXPECT_EQ(after, DockState::kSearch);
+  EXPECT_NEAR(in.stamp - observed, params.lost_timeout, 0.1 + 1e-9);
+}
+
+TEST(DockingStateMachine, LateralSigmaIsTheOffsetInsideTheHoleWithTiltAndMount) {
+  DockParams p;
+  // One view from inside the hole, tilted: the offset of base_link from the axis is recovered.
+  const DockInput in = viewFrom(0.03, -0.02, 3.0, -0.02, 0.03, 0.7, p);
+  const Eigen::Vector2d off = DockingStateMachine::offsetFromLight(in, p);
+  EXPECT_NEAR(off.x(), 0.03, 1e-9);
+  EXPECT_NEAR(off.y(), -0.02, 1e-9);
+  // What the angles alone give (range from base_link, no tilt): off by the tilt times the range.
+  const double naive =
+      (in.depth - p.light_depth) * std::hypot(std::tan(in.theta_x), std::tan(in.theta_y));
+  EXPECT_GT(std::fabs(naive - off.norm()), 0.05);
+
+  // Through the state machine: TRACK, ASCEND below the ice at 5 cm off (within the centre gate
+  // at 6 m), then inside the hole 3.6 cm off. Only the frames inside the hole count.
+  DockingStateMachine sm(p);
+  DockInput start;
+  start.depth = 6.0;
+  ASSERT_EQ(sm.start(DockGoal(), start), "");
+  double t = 0.0;
+  for (double depth = 6.0; depth > p.ice_depth + p.hull_top + 0.05; depth -= 0.05) {
+    DockInput v = viewFrom(0.05, 0.0, depth, 0.0, 0.0, 0.0, p);
+    v.stamp = t += 0.1;
+    sm.step(v);
+  }
+  EXPECT_EQ(sm.state(), DockState::kAscend);
+  EXPECT_EQ(sm.lateralSigma(), 0.0);  // nothing counted below the ice
+  for (double depth = p.ice_depth + p.hull_top - 0.05; depth > 1.0; depth -= 0.05) {
+    DockInput v = viewFrom(0.03, -0.02, depth, -0.02, 0.03, 0.7, p);
+    v.stamp = t += 0.1;
+    sm.step(v);
+  }
+  EXPECT_NEAR(sm.lateralSigma(), std::hypot(0.03, -0.02), 1e-6);
+  DockParams bad;
+  bad.max_light_age = 0.0;
+  EXPECT_NE(bad.validate().find("max_light_age"), std::string::npos);
 }

@@ -306,3 +306,89 @@ TEST(LightTracker, AGrowingPatchCrossingAGateIsNotABlink) {
   }
   EXPECT_TRUE(found_lamp);
 }
+
+TEST(LightTracker, TargetCarriesTheAgeOfItsLastObservation) {
+  // 1 Hz blink at 6 Hz: lit frames are answered with age 0, dark frames with the time since the
+  // last lit frame, which never exceeds the longest gap seen (+ half a frame).
+  LightTracker tracker;
+  int answered_dark = 0;
+  for (int i = 0; i < 48; ++i) {
+    const double stamp = i / 6.0;
+    const bool lit = std::fmod(stamp + 0.05, 1.0) < 0.5;
+    std::vector<Candidate> cs;
+    if (lit) {
+      cs.push_back(cand(0.0, 0.0, 5));
+    }
+    const Target t = tracker.update(cs, stamp);
+    if (!t.found) {
+      continue;
+    }
+    if (lit) {
+      EXPECT_EQ(t.age, 0.0) << "frame " << i;
+    } else {
+      ++answered_dark;
+      EXPECT_GT(t.age, 0.0) << "frame " << i;
+      EXPECT_LE(t.age, 0.5 + 1.0 / 6.0 + 1e-6) << "frame " << i;  // one dark phase at most
+    }
+  }
+  EXPECT_GT(answered_dark, 0);  // the light is reported through its dark phases
+}
+
+TEST(LightTracker, ALightThatVanishesIsNotReportedOnceStale) {
+  // The lamp blinks at 0.8 Hz in mid-image for 5 s, then is gone (hidden by the rim): the tracker
+  // may answer for at most one dark phase (+ half a frame), never beyond max_age, and never with
+  // the lamp's old position afterwards.
+  for (const double rate : {6.0, 30.0}) {
+    LightTracker tracker;
+    double last_answer = -1.0;
+    bool found_before = false;
+    const double gone_at = 5.0;
+    for (int i = 0; i < static_cast<int>(9.0 * rate); ++i) {
+      const double stamp = i / rate;
+      std::vector<Candidate> cs = {cand(0.25, -0.2, 4)};  // a steady distractor stays
+      const bool lit = std::fmod(stamp * 0.8, 1.0) < 0.5;
+      if (lit && stamp < gone_at) {
+        cs.push_back(cand(0.0, 0.02, 5));
+      }
+      const Target t = tracker.update(cs, stamp);
+      if (t.found) {
+        EXPECT_LE(t.age, tracker.params().max_age + 1e-9);
+        if (stamp < gone_at) {
+          found_before = true;
+        } else {
+          last_answer = stamp;
+        }
+      }
+    }
+    SCOPED_TRACE(::testing::Message() << "rate " << rate);
+    EXPECT_TRUE(found_before);
+    // The last lit frame before 5 s is at or before 5 s; the longest dark gap is 0.625 s.
+    EXPECT_LT(last_answer, gone_at + 0.625 + 1.0 / rate + 1e-6);
+  }
+}
+
+TEST(LightTracker, ALightLeavingAtTheEdgeIsNotReportedWhenUnseen) {
+  // Blinking well inside the image, last seen within edge_margin of the edge, then gone: an
+  // unmatched track last seen that close to the edge may have left the view: not reported.
+  // The same light last seen well inside is reported through the dark frame that follows.
+  for (const float last_edge : {4.0F, 40.0F}) {
+    LightTracker tracker;
+    bool found = false;
+    for (int i = 0; i <= 30; ++i) {  // frame 30 (5.0 s) is lit
+      const double stamp = i / 6.0;
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp, 1.0) < 0.5) {
+        Candidate c = cand(0.3, 0.0, 4);
+        c.edge_distance = i == 30 ? last_edge : 40.0F;
+        cs.push_back(c);
+      }
+      found = tracker.update(cs, stamp).found || found;
+    }
+    EXPECT_TRUE(found);
+    const Target after = tracker.update({}, 31.0 / 6.0);
+    EXPECT_EQ(after.found, last_edge > tracker.params().edge_margin) << "edge " << last_edge;
+  }
+  TrackerParams p;
+  p.max_age = 0.0;
+  EXPECT_NE(p.validate().find("max_age"), std::string::npos);
+}

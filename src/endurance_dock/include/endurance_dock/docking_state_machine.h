@@ -31,6 +31,15 @@ struct DockParams {
   /// Light unseen this long: TRACK returns to SEARCH around here; ASCEND/DESCEND below the ice
   /// return to TRACK; inside the hole the action aborts (the vehicle must not rise blind). [s]
   double lost_timeout = 3.0;
+  /// A target whose last observation is older than this is stale: treated as no light (no
+  /// steering toward it), and the lost timer runs from that observation, not from the answer.
+  /// The tracker's own max_age (1 s) plus the detector-to-controller latency. [s]
+  double max_light_age = 1.2;
+  /// Camera above base_link along the vehicle's z axis (endurance.urdf camera_up_link). [m]
+  double camera_height = 0.85;
+  /// Hull top above base_link: lateral_sigma counts only while the hull top is above the ice
+  /// underside, inside the hole. [m]
+  double hull_top = 0.8;
 
   std::string validate() const;
 };
@@ -49,7 +58,10 @@ struct DockInput {
   Eigen::Vector2d position{0.0, 0.0};  // [m] map x, y estimate
   double yaw = 0.0;                    // [rad] ENU heading of base_link
   double depth = 0.0;                  // [m] positive down
+  double roll = 0.0;                   // [rad] of base_link (for the camera's line of sight)
+  double pitch = 0.0;                  // [rad]
   bool light_found = false;            // tracker identified the blinking light
+  double light_age = 0.0;              // [s] since the light's last observation (LightTarget.age)
   double theta_x = 0.0;                // [rad] see Angles
   double theta_y = 0.0;                // [rad]
 };
@@ -84,8 +96,13 @@ class DockingStateMachine {
   const std::string& message() const { return message_; }
   int spiralsFlown() const { return spirals_flown_; }
   const std::vector<Eigen::Vector2d>& spiralPath() const { return path_; }
-  /// RMS lateral offset from the light axis while rising, estimated from the view angles. [m]
+  /// RMS horizontal offset of base_link from the light's vertical axis while the hull is inside
+  /// the hole (hull top above the ice underside) and rising on a fresh observation, estimated
+  /// from the view angles, the camera's height above base_link and the vehicle's roll and pitch.
+  /// 0 when no such frame. [m]
   double lateralSigma() const;
+  /// Horizontal offset (map x, y) of base_link from the light's axis, from one view. [m]
+  static Eigen::Vector2d offsetFromLight(const DockInput& in, const DockParams& params);
   const DockParams& params() const { return params_; }
 
  private:

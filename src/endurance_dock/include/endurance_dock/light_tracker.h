@@ -28,6 +28,13 @@ struct TrackerParams {
   /// it records nothing rather than "unseen" (a light counts only while in view). [px, 0..1000]
   double edge_margin = 12.0;
   int max_tracks = 64;  // [1..4096] the track pool; the longest-unseen track is recycled
+  /// A track unobserved for longer than this is never reported: it is a light that has left the
+  /// view or is hidden, not one between blinks. Longer than the dark phase of the slowest blink
+  /// (0.625 s at 0.8 Hz and 50 % duty) plus one frame at 6 Hz (0.17 s). Within it, a track is
+  /// also not reported once unobserved for longer than the longest interval between two of its
+  /// observations so far (+ half a frame), nor while it was last seen within edge_margin of the
+  /// image edge (it may have left the view). [s, 0.05..10]
+  double max_age = 1.0;
 
   std::string validate() const;
 };
@@ -43,6 +50,7 @@ struct Target {
   double theta_y = 0.0;   // [rad]
   int score = 0;          // seen/unseen transitions within the history span
   bool seen_now = false;  // the track matched a candidate in this image
+  double age = 0.0;       // [s] image stamp minus the stamp of the track's last observation
 };
 
 /// The seed's blinking-light tracker. Every image: a complete bipartite graph between tracks and
@@ -56,7 +64,8 @@ struct Target {
 /// candidate while hidden. A track's
 /// score is the number of seen/unseen transitions within history_span; the best track at or
 /// above score_threshold (highest score, ties to the larger light, the current target kept while
-/// within one transition of the best) is returned.
+/// within one transition of the best) is returned, unless it is stale (see max_age): a stale
+/// track keeps its history but is not reported.
 /// No allocation after construction. Not thread-safe.
 class LightTracker {
  public:
@@ -94,6 +103,7 @@ class LightTracker {
     float edge_distance = 1e9F;  // [px] when last seen
     double theta_x = 0.0, theta_y = 0.0;
     double last_seen = 0.0;  // [s]
+    double max_gap = 0.0;    // [s] longest interval between two observations so far
     bool seen_now = false;
     // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
     int head = 0;  // index of the oldest entry
@@ -112,6 +122,8 @@ class LightTracker {
   /// Index of a much larger candidate whose circle holds the track, or -1.
   int covered(int ti, const std::vector<Candidate>& candidates, int nc) const;
   int obscured(int ti, const std::vector<Candidate>& rejected) const;
+  /// The track may be reported now: observed recently enough and not possibly out of view.
+  bool fresh(const Track& t, double stamp) const;
   void expire(int ti, double now);
   int allocateTrack(double stamp);
 

@@ -75,6 +75,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     tp.score_threshold =
         static_cast<int>(params.integer("score_threshold", tp.score_threshold, 1, 1000));
     tp.max_tracks = static_cast<int>(params.integer("max_tracks", tp.max_tracks, 1, 1024));
+    tp.max_age = params.number("max_age", tp.max_age, 0.05, 10.0, "s");
     extractor_ = std::make_unique<CandidateExtractor>(ep);
     tracker_ = std::make_unique<LightTracker>(tp);
     // Diagnostics: image rate, rejected images, and what the tracker holds.
@@ -199,6 +200,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     msg.theta_x = t.found ? t.theta_x : nan;
     msg.theta_y = t.found ? t.theta_y : nan;
     msg.score = t.score;
+    msg.age = t.found ? t.age : nan;
     msg.threshold = tracker_->params().score_threshold;
     msg.track_id = t.track_id;
     msg.num_candidates = static_cast<uint32_t>(candidates_.size());

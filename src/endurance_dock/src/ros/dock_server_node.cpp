@@ -13,7 +13,8 @@
 //             ~hole_x, ~hole_y are only the fallback when that transform is missing (logged).
 // Parameters  ~map_frame, ~hole_frame, ~hole_tf_timeout [s], ~hole_x, ~hole_y [m] in map;
 //             ~control_rate [Hz]; ~light_timeout, ~odom_timeout [s]; the DockParams fields (see
-//             config/dock.yaml).
+//             config/dock.yaml). A light_target whose age (+ the time since it arrived) exceeds
+//             ~max_light_age is stale and treated as no light.
 
 #include <actionlib/server/simple_action_server.h>
 #include <endurance_msgs/DockAction.h>
@@ -30,6 +31,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -69,6 +71,10 @@ class DockServer {
     p.waypoint_tolerance =
         params.number("waypoint_tolerance", p.waypoint_tolerance, Range::aboveTo(0.0, 10.0), "m");
     p.lost_timeout = params.number("lost_timeout", p.lost_timeout, Range::aboveTo(0.0, 600.0), "s");
+    p.max_light_age =
+        params.number("max_light_age", p.max_light_age, Range::aboveTo(0.0, 60.0), "s");
+    p.camera_height = params.number("camera_height", p.camera_height, -5.0, 5.0, "m");
+    p.hull_top = params.number("hull_top", p.hull_top, 0.0, 5.0, "m");
     SpiralParams& sp = p.spiral;
     sp.camera_fov =
         params.number("spiral/camera_fov", sp.camera_fov, Range{0.01, 3.0, true, true}, "rad");
@@ -130,7 +136,11 @@ class DockServer {
     std::lock_guard<std::mutex> lock(mutex_);
     in_.position = Eigen::Vector2d(m->pose.pose.position.x, m->pose.pose.position.y);
     in_.depth = -m->pose.pose.position.z;
-    in_.yaw = tf2::getYaw(m->pose.pose.orientation);
+    double yaw = 0.0, pitch = 0.0, roll = 0.0;
+    tf2::getEulerYPR(m->pose.pose.orientation, yaw, pitch, roll);
+    in_.yaw = yaw;
+    in_.pitch = pitch;
+    in_.roll = roll;
     odom_time_ = ros::Time::now();
     have_odom_ = true;
   }
@@ -305,6 +315,11 @@ class DockServer {
     const bool light_fresh = (now - light_time_).toSec() <= light_timeout_;
     in.light_found = light_fresh && light_.found && std::isfinite(light_.theta_x) &&
                      std::isfinite(light_.theta_y);
+    // Age of the light's last observation at this control step: the detector's age at the image
+    // plus the time since the message arrived.
+    in.light_age = in.light_found && std::isfinite(light_.age)
+                       ? std::max(0.0, light_.age) + (now - light_time_).toSec()
+                       : 0.0;
     in.theta_x = in.light_found ? light_.theta_x : 0.0;
     in.theta_y = in.light_found ? light_.theta_y : 0.0;
     return in;
