@@ -28,6 +28,7 @@
 #include "endurance_dock/candidate_extractor.h"
 #include "endurance_dock/docking_state_machine.h"
 #include "endurance_dock/light_tracker.h"
+#include "endurance_dock/tracker_evaluation.h"
 #include "kinematic_world.h"
 #include "synthetic_scene.h"
 
@@ -248,63 +249,57 @@ double measureSimpleBlob(const std::vector<cv::Mat>& frames,
 
 struct Table {
   int frames = 0;
-  double acquisition = -1.0;  // [s] in view from the first label to the first identification
-  int drops = 0;
-  double drop_time = 0.0;  // [s]
-  int misclassified = 0;
-  double misclassified_time = 0.0;  // [s]
-  double sum_px = 0.0;
-  int n_px = 0;
+  endurance_dock::TableOne one;  // Table I of the ascent (tracker_evaluation.h)
+  int judged = 0;                // lit in-view frames with an answer (mean_px_all's count)
   double mean_candidates = 0.0;  // per frame: the distractors the tracker had to reject
 };
 
-Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep) {
+int64_t toNs(double stamp) { return static_cast<int64_t>(std::llround(stamp * 1e9)); }
+
+// Table I from the truth: the lamp's position while in view (lit or dark), nothing where it is
+// out of view or behind the rim; answers while no lamp is in view are misclassifications.
+Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep, double gate_px) {
   endurance_dock::CameraModel cam(a.camera);
   CandidateExtractor ex(ep, cam);
   LightTracker tracker;
   std::vector<Candidate> cs;
+  std::vector<endurance_dock::FrameAnswer> answers;
+  std::vector<endurance_dock::LabelRow> labels;
   Table t;
-  bool seen_label = false;
-  bool acquired = false;
-  double in_view_time = 0.0;
-  const double dt = a.rate > 0.0 ? 1.0 / a.rate : 0.0;
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
     const TruthRow& r = a.truth[i];
     ex.extract(a.frames[i], &cs);
     const Target tg = tracker.update(cs, r.stamp, &ex.rejected());
     ++t.frames;
     t.mean_candidates += static_cast<double>(cs.size());
-    seen_label = seen_label || r.labelled;
-    if (seen_label && !acquired && r.in_view) {
-      if (tg.found) {
-        acquired = true;
-        t.acquisition = in_view_time;
-      }
-      in_view_time += dt;
+    endurance_dock::FrameAnswer fa;
+    fa.stamp_ns = toNs(r.stamp);
+    fa.found = tg.found;
+    fa.u = tg.u;
+    fa.v = tg.v;
+    fa.score = tg.score;
+    fa.age = tg.age;
+    answers.push_back(fa);
+    endurance_dock::LabelRow l;
+    l.stamp_ns = fa.stamp_ns;
+    l.has_target = r.in_view;
+    l.lit = r.labelled;
+    l.u = r.u;
+    l.v = r.v;
+    labels.push_back(l);
+    if (tg.found && r.labelled) {
+      ++t.judged;
     }
-    if (!r.labelled) {
-      continue;
-    }
-    if (!tg.found) {
-      if (acquired) {
-        ++t.drops;
-        t.drop_time += dt;
-      }
-      continue;
-    }
-    const double d = std::hypot(tg.u - r.u, tg.v - r.v);
-    if (d > 10.0) {
-      ++t.misclassified;
-      t.misclassified_time += dt;
-    } else {
-      t.sum_px += d;
-      ++t.n_px;
+    if (std::getenv("ENDURANCE_DOCK_TRACE") != nullptr) {  // per-frame trace on stderr
+      std::fprintf(stderr, "%3zu view %d lit %d (%6.1f %6.1f) ans %d (%6.1f %6.1f) id %u s %d age %.2f c %zu\n",
+                   i, r.in_view ? 1 : 0, r.labelled ? 1 : 0, r.u, r.v, tg.found ? 1 : 0, tg.u, tg.v,
+                   tg.track_id, tg.score, tg.age, cs.size());
     }
   }
+  t.one = endurance_dock::evaluateTracker(answers, labels, gate_px, nullptr);
   t.mean_candidates /= std::max(1, t.frames);
-  if (!acquired && seen_label) {
-    t.acquisition = in_view_time;  // never acquired: the whole time in view
-  }
+  // Never locked in view at the end: that time in view counts as acquisition time too.
+  t.one.acquisition_time = std::max(t.one.acquisition_time, t.one.pending_time);
   return t;
 }
 
@@ -400,13 +395,15 @@ int main() {
   std::printf("BENCH dock_simpleblob_fps_640 %.0f frames/s\n", blob640);
   std::printf("BENCH dock_vs_simpleblob_ratio %.1f x\n", fps640 / blob640);
 
-  // Accuracy, Table I per ascent.
+  // Accuracy, Table I per ascent: misclassification = a run of answers more than gate_px from
+  // the lamp, or given while no lamp is in view.
+  const double gate_px = 10.0;
   double acq_max = 0.0;
   int mis = 0;
   int drops = 0;
+  int stale = 0;
   double sum_px = 0.0;
   int n_px = 0;
-  int never = 0;
   std::size_t evaluated = 0;
   for (std::size_t i = 0; i < n_ascents; ++i) {
     Ascent a;
@@ -414,23 +411,26 @@ int main() {
       continue;
     }
     ++evaluated;
-    const Table t = evaluate(a, ep);
-    acq_max = std::max(acq_max, t.acquisition);
-    mis += t.misclassified;
-    drops += t.drops;
-    sum_px += t.sum_px;
-    n_px += t.n_px;
-    never += t.n_px == 0 ? 1 : 0;
+    const Table t = evaluate(a, ep, gate_px);
+    acq_max = std::max(acq_max, t.one.acquisition_time);
+    mis += t.one.misclassifications;
+    drops += t.one.drops;
+    stale += t.one.stale_answer_frames;
+    if (t.judged > 0) {
+      sum_px += t.one.mean_px_all * t.judged;
+      n_px += t.judged;
+    }
     std::cerr << "  " << a.name << ": " << t.frames << " frames at " << a.rate
-              << " Hz, acquisition " << t.acquisition << " s, drops " << t.drops
-              << ", misclassified " << t.misclassified << ", mean "
-              << (t.n_px ? t.sum_px / t.n_px : 0.0) << " px, " << t.mean_candidates
-              << " candidates per frame\n";
+              << " Hz, acquisition " << t.one.acquisition_time << " s, drops " << t.one.drops
+              << ", misclassifications " << t.one.misclassifications << " ("
+              << t.one.stale_answer_frames << " answers with no lamp in view), mean "
+              << t.one.mean_px_all << " px, " << t.mean_candidates << " candidates per frame\n";
   }
   std::printf("BENCH dock_ascents %zu count\n", evaluated);
   std::printf("BENCH dock_acquisition_s_max %.3f s\n", acq_max);
   std::printf("BENCH dock_misclassifications %d count\n", mis);
   std::printf("BENCH dock_drops %d count\n", drops);
+  std::printf("BENCH dock_stale_answer_frames %d count\n", stale);
   std::printf("BENCH dock_mean_px %.2f px\n", n_px ? sum_px / n_px : -1.0);
 
   // Docking: 50 randomized ascents from anywhere within r_max of the hole, with a water current

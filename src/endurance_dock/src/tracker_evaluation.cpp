@@ -67,10 +67,18 @@ bool parseLabels(std::istream& in, std::vector<LabelRow>* rows, std::string* err
       cells.emplace_back();
     }
     LabelRow r;
-    if (cells.size() != 3 || !parseStamp(cells[0], &r.stamp_ns)) {
+    if ((cells.size() != 3 && cells.size() != 4) || !parseStamp(cells[0], &r.stamp_ns)) {
       *error = "labels line " + std::to_string(n) +
-               ": expected `stamp,u,v` with stamp as secs.nnnnnnnnn, got '" + line + "'";
+               ": expected `stamp,u,v[,lit]` with stamp as secs.nnnnnnnnn, got '" + line + "'";
       return false;
+    }
+    if (cells.size() == 4) {
+      if (cells[3] != "0" && cells[3] != "1" && !cells[3].empty()) {
+        *error = "labels line " + std::to_string(n) + ": lit must be 0, 1 or empty, got '" +
+                 cells[3] + "'";
+        return false;
+      }
+      r.lit = cells[3] != "0";
     }
     const bool has_u = !cells[1].empty();
     const bool has_v = !cells[2].empty();
@@ -105,12 +113,12 @@ TableOne evaluateTracker(const std::vector<FrameAnswer>& answers,
   }
   TableOne t;
   int n_matched = 0;
-  bool labelled_seen = false;
+  bool lit_seen = false;  // the lamp has been lit in view
   bool acquired = false;
   bool in_drop = false;
   bool in_mis = false;
-  int64_t first_label_ns = 0;
   int acquisition_frames = 0;
+  double acquisition_time = 0.0;
   double sum_all = 0.0, sum_ok = 0.0;
   int n_all = 0, n_ok = 0;
   for (std::size_t i = 0; i < answers.size(); ++i) {
@@ -126,38 +134,68 @@ TableOne evaluateTracker(const std::vector<FrameAnswer>& answers,
     const auto it = by_stamp.find(a.stamp_ns);
     const LabelRow* l = it == by_stamp.end() ? nullptr : it->second;
     n_matched += l != nullptr ? 1 : 0;
-    if (!labelled_seen && l != nullptr && l->has_target) {
-      labelled_seen = true;
-      first_label_ns = a.stamp_ns;
-    }
-    // Acquisition: every image from the first label on (lit or not) until the first target.
-    if (labelled_seen && !acquired) {
-      if (a.found) {
-        acquired = true;
-        t.acquisition_frames = acquisition_frames;
-        t.acquisition_time = 1e-9 * static_cast<double>(a.stamp_ns - first_label_ns);
-      } else {
-        ++acquisition_frames;
-      }
-    }
-    if (l == nullptr || !l->has_target) {
+    if (l == nullptr) {
       in_drop = in_mis = false;
+      continue;  // not judged
+    }
+    if (!l->has_target) {
+      // No lamp in the image: any answer is wrong (the controller would steer toward nothing).
+      // When the lamp comes back into view, the tracker has to lock again: a new acquisition.
+      in_drop = false;
+      if (acquired) {
+        acquired = false;
+        lit_seen = false;
+        acquisition_frames = 0;
+        acquisition_time = 0.0;
+      }
+      if (a.found) {
+        ++t.stale_answer_frames;
+        if (!in_mis) {
+          ++t.misclassifications;
+        }
+        in_mis = true;
+        ++t.misclassified_frames;
+        t.misclassified_time += dt;
+      } else {
+        in_mis = false;
+      }
       continue;
     }
     ++t.labelled_frames;
-    if (!acquired) {
-      continue;
+    t.lit_frames += l->lit ? 1 : 0;
+    lit_seen = lit_seen || l->lit;
+    // Acquisition: the time in view from the first lit in-view image to the first answer.
+    if (lit_seen && !acquired) {
+      if (a.found) {
+        acquired = true;
+        ++t.acquisitions;
+        if (acquisition_time > t.acquisition_time) {
+          t.acquisition_frames = acquisition_frames;
+          t.acquisition_time = acquisition_time;
+        }
+      } else {
+        ++acquisition_frames;
+        acquisition_time += dt;
+      }
     }
     if (!a.found) {
-      if (!in_drop) {
-        ++t.drops;
-      }
-      in_drop = true;
       in_mis = false;
-      t.drop_time += dt;
+      if (acquired && l->lit) {
+        if (!in_drop) {
+          ++t.drops;
+        }
+        in_drop = true;
+        t.drop_time += dt;
+      }
       continue;
     }
     in_drop = false;
+    if (!l->lit) {
+      // A dark lamp in view: the answer is where it was last seen; a hand label marks only a
+      // lamp that can be seen, so the distance is not judged.
+      in_mis = false;
+      continue;
+    }
     const double d = std::hypot(a.u - l->u, a.v - l->v);
     sum_all += d;
     ++n_all;
@@ -174,6 +212,9 @@ TableOne evaluateTracker(const std::vector<FrameAnswer>& answers,
       ++n_ok;
     }
   }
+  if (lit_seen && !acquired && acquisition_time > t.acquisition_time) {
+    t.pending_time = acquisition_time;  // in view at the end, not (yet) locked
+  }
   t.mean_px_all = n_all > 0 ? sum_all / n_all : -1.0;
   t.mean_px_correct = n_ok > 0 ? sum_ok / n_ok : -1.0;
   if (matched != nullptr) {
@@ -188,7 +229,7 @@ std::string tableText(const TableOne& t) {
   os.precision(3);
   os << "Table I (one ascent)\n"
      << "  total frames                         " << t.total_frames << "\n"
-     << "  labelled frames (target in image)    " << t.labelled_frames << "\n"
+     << "  labelled frames (lamp in image)      " << t.labelled_frames << "\n"
      << "  acquisition                          ";
   if (t.acquisition_frames < 0) {
     os << "never\n";
@@ -198,6 +239,7 @@ std::string tableText(const TableOne& t) {
   os << "  drops                                " << t.drops << ", total " << t.drop_time << " s\n"
      << "  misclassifications                   " << t.misclassifications << " ("
      << t.misclassified_frames << " frames), total " << t.misclassified_time << " s\n"
+     << "  answers with no lamp in the image    " << t.stale_answer_frames << " frames\n"
      << "  mean distance, all frames            " << t.mean_px_all << " px\n"
      << "  mean distance, without misclassified " << t.mean_px_correct << " px\n";
   return os.str();
@@ -213,6 +255,8 @@ std::string tableJson(const TableOne& t) {
      << ", \"drop_time_s\": " << t.drop_time << ", \"misclassifications\": " << t.misclassifications
      << ", \"misclassified_frames\": " << t.misclassified_frames
      << ", \"misclassified_time_s\": " << t.misclassified_time
+     << ", \"stale_answer_frames\": " << t.stale_answer_frames << ", \"lit_frames\": " << t.lit_frames
+     << ", \"acquisitions\": " << t.acquisitions << ", \"pending_time_s\": " << t.pending_time
      << ", \"mean_px_all\": " << t.mean_px_all << ", \"mean_px_correct\": " << t.mean_px_correct
      << "}";
   return os.str();

@@ -20,7 +20,8 @@ using endurance_dock::TableOne;
 namespace {
 
 // A recorded ascent: 8 s at 6 Hz of the synthetic scene (blinking lamp, steady distractors,
-// glare), written to a bag with hand-style labels (lit frames only).
+// glare), written to a bag with labels: the lamp's position in every frame (it stays in view),
+// lit or dark.
 struct Recording {
   std::string bag = "/tmp/endurance_dock_test_ascent_" + std::to_string(::getpid()) + ".bag";
   std::string labels = bag + ".labels.csv";
@@ -35,7 +36,7 @@ struct Recording {
     endurance_dock::synthetic::Scene scene(sp);
     rosbag::Bag b(bag, rosbag::bagmode::Write);
     std::ofstream csv(labels);
-    csv << "stamp,u,v\n";
+    csv << "stamp,u,v,lit\n";
     for (int i = 0; i < 48; ++i) {
       const double t = i / 6.0;
       const auto f = scene.render(t);
@@ -47,12 +48,8 @@ struct Recording {
       b.write("/camera_up/image_raw", img.header.stamp, img.toImageMsg());
       char stamp[32];
       std::snprintf(stamp, sizeof(stamp), "%u.%09u", img.header.stamp.sec, img.header.stamp.nsec);
-      if (f.lamp_on) {
-        csv << stamp << "," << f.u << "," << f.v << "\n";
-        ++labelled;
-      } else {
-        csv << stamp << ",,\n";
-      }
+      csv << stamp << "," << f.u << "," << f.v << "," << (f.lamp_on ? 1 : 0) << "\n";
+      ++labelled;
       ++frames;
     }
     std_msgs::String s;
@@ -89,6 +86,7 @@ TEST(EvaluateTracker, RecordedAscentGivesKnownTable) {
   EXPECT_LE(t.acquisition_time, 2.0 + 1e-9);
   EXPECT_EQ(t.drops, 0);
   EXPECT_EQ(t.misclassifications, 0);
+  EXPECT_EQ(t.stale_answer_frames, 0);
   EXPECT_LT(t.mean_px_correct, 2.0);
   // Per-frame answers: a header and one row per image, u, v, score empty when none.
   std::ifstream pf(r.per_frame);
@@ -96,10 +94,10 @@ TEST(EvaluateTracker, RecordedAscentGivesKnownTable) {
   int rows = 0;
   int empty = 0;
   std::getline(pf, line);
-  EXPECT_EQ(line, "stamp,u,v,score");
+  EXPECT_EQ(line, "stamp,u,v,score,age");
   while (std::getline(pf, line)) {
     ++rows;
-    empty += line.find(",,,") != std::string::npos ? 1 : 0;
+    empty += line.find(",,,,") != std::string::npos ? 1 : 0;
   }
   EXPECT_EQ(rows, r.frames);
   EXPECT_GT(empty, 0);  // before acquisition

@@ -180,29 +180,33 @@ class DockDynamics(unittest.TestCase):
 
 
     def test_3_camera_wrote_hand_labels(self):
-        # upward_camera's ~labels_file: one row per image, `stamp,u,v` as a person labels by
-        # hand (u, v empty while the lit light is not in the image).
+        # upward_camera's ~labels_file: one row per image, `stamp,u,v,lit`: where the lamp is
+        # while it is in the image (lit 1, or 0 in its dark phase); u, v, lit empty otherwise.
         with open(rospy.get_param('~labels_file')) as f:
             lines = f.read().splitlines()
-        self.assertEqual(lines[0], 'stamp,u,v')
+        self.assertEqual(lines[0], 'stamp,u,v,lit')
         rows = [line.split(',') for line in lines[1:]]
         self.assertGreater(len(rows), 100)
-        labelled = 0
+        in_view = 0
+        lit = 0
         previous = -1.0
-        for stamp, u, v in rows:
+        for stamp, u, v, on in rows:
             secs, nsecs = stamp.split('.')
             self.assertEqual(len(nsecs), 9)
             t = int(secs) + int(nsecs) * 1e-9
             self.assertGreater(t, previous)
             previous = t
             if u:
-                labelled += 1
+                in_view += 1
+                lit += 1 if on == '1' else 0
+                self.assertIn(on, ('0', '1'))
                 self.assertTrue(0.0 <= float(u) <= 639.0 and 0.0 <= float(v) <= 479.0)
             else:
-                self.assertEqual(v, '')
+                self.assertEqual((v, on), ('', ''))
         # The light blinks with a duty of 0.5 and is in view for most of the ascent.
-        self.assertGreater(labelled, 0.2 * len(rows))
-        self.assertLess(labelled, 0.8 * len(rows))
+        self.assertGreater(in_view, 0.4 * len(rows))
+        self.assertGreater(lit, 0.2 * in_view)
+        self.assertLess(lit, 0.8 * in_view)
 
 
 if __name__ == '__main__':

@@ -147,6 +147,7 @@ int evaluateBag(const BagEvaluationOptions& o, TableOne* table, std::ostream& er
     a.u = t.u;
     a.v = t.v;
     a.score = t.score;
+    a.age = t.age;
     answers.push_back(a);
   }
   bag.close();
@@ -176,15 +177,15 @@ int evaluateBag(const BagEvaluationOptions& o, TableOne* table, std::ostream& er
       err << "evaluate_tracker: cannot write '" << o.per_frame << "'\n";
       return 1;
     }
-    out << "stamp,u,v,score\n";
+    out << "stamp,u,v,score,age\n";
     out.setf(std::ios::fixed);
     out.precision(3);
     for (const FrameAnswer& a : answers) {
       out << formatStamp(a.stamp_ns);
       if (a.found) {
-        out << "," << a.u << "," << a.v << "," << a.score << "\n";
+        out << "," << a.u << "," << a.v << "," << a.score << "," << a.age << "\n";
       } else {
-        out << ",,,\n";
+        out << ",,,,\n";
       }
     }
   }
