@@ -6,8 +6,9 @@ include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}_camera
   src/camera/upward_camera_renderer.cpp
+  src/camera/scene_config.cpp
 )
-target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 # Writes N frames of a scripted ascent and their labels (`stamp,u,v`) to a directory.
 add_executable(render_frames tools/render_frames.cpp)

@@ -2,10 +2,10 @@
 //
 //   render_frames --out DIR [--ascents N] [--frames N | --duration S] [--rate HZ (0 = 6 and 30
 //                 Hz alternately)] [--blink-min HZ] [--blink-max HZ] [--width W --height H]
-//                 [--seed S] [--format png|pgm]
+//                 [--seed S] [--format png|pgm] [--scene FILE] [--path centre|wander]
 //
-// For each ascent DIR/ascent_NNN/ holds frame_NNNNNN.png, labels.csv (`stamp,u,v`, u and v empty
-// where the light is not visible: what a person labelling by hand writes), truth.csv
+// For each ascent DIR/ascent_NNN/ holds frame_NNNNNN.png, labels.csv (`stamp,u,v,lit`: the lamp
+// while it is in the image, lit or dark; empty where no lamp is in the image), truth.csv
 // (`stamp,u,v,in_view,lit`) and camera.csv (`width,height,fx,fy,cx,cy`). The frames can reach
 // the stack through the camera driver: cv::VideoCapture opens DIR/ascent_NNN/frame_%06d.png as
 // an image sequence (with a camera_info YAML holding camera.csv's intrinsics).
@@ -16,6 +16,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -52,6 +53,8 @@ struct Options {
   int height = 480;
   long seed = 1;  // signed: "-1" is refused, not wrapped
   std::string format = "png";
+  std::string scene;            // YAML of scene fields (e.g. config/sim_camera_hard.yaml)
+  std::string path = "centre";  // centre | wander
 };
 
 po::options_description optionsOf(Options* o) {
@@ -69,7 +72,12 @@ po::options_description optionsOf(Options* o) {
       ("width", po::value(&o->width)->value_name("W"), "[px], [16, 8192]")             //
       ("height", po::value(&o->height)->value_name("H"), "[px], [16, 8192]")           //
       ("seed", po::value(&o->seed)->value_name("S"), "random seed, >= 0")              //
-      ("format", po::value(&o->format)->value_name("png|pgm"), "image format");
+      ("format", po::value(&o->format)->value_name("png|pgm"), "image format")  //
+      ("scene", po::value(&o->scene)->value_name("FILE"),
+       "YAML of scene fields (sun patches, glints, auto exposure, rim occlusion, ...)")  //
+      ("path", po::value(&o->path)->value_name("centre|wander"),
+       "centre: close in on the axis while rising; wander: start with the lamp hidden by the "
+       "rim, come in, swing out of view and back, rise fast with the heading swinging");
   return options;
 }
 
@@ -95,6 +103,8 @@ bool parse(int argc, char** argv, Options* o, std::string* error) {
     *error = "--seed must be in [0, 4294967295]";
   } else if (o->format != "png" && o->format != "pgm") {
     *error = "--format must be png or pgm";
+  } else if (o->path != "centre" && o->path != "wander") {
+    *error = "--path must be centre or wander";
   }
   return error->empty();
 }
@@ -130,6 +140,14 @@ int main(int argc, char** argv) {
     scene.blink_hz = o.blink_min + (o.blink_max - o.blink_min) * unit(rng);
     scene.blink_phase = unit(rng);  // the lamp's clock is not the camera's
     scene.seed = static_cast<unsigned>(o.seed) * 1000u + static_cast<unsigned>(a);
+    if (!o.scene.empty()) {
+      try {
+        endurance_sim::camera::loadSceneSpec(o.scene, &scene, &cam);
+      } catch (const std::exception& e) {
+        std::cerr << "render_frames: --scene " << e.what() << "\n";
+        return 2;
+      }
+    }
     UpwardCameraRenderer renderer(cam, scene);
 
     char dir[4096];
@@ -149,17 +167,35 @@ int main(int argc, char** argv) {
     std::fprintf(camf, "width,height,fx,fy,cx,cy\n%d,%d,%.6f,%.6f,%.6f,%.6f\n", cam.width,
                  cam.height, cam.fx, cam.fy, cam.cx, cam.cy);
     std::fclose(camf);
-    std::fprintf(labels, "stamp,u,v\n");
+    std::fprintf(labels, "stamp,u,v,lit\n");
     std::fprintf(truth, "stamp,u,v,in_view,lit\n");
 
-    // Scripted ascent: start up to 1 m off the axis, close in on it while rising from 6.5 m to
-    // 1.5 m with a slow sway, heading drifting.
-    const double r0 = 1.0 * std::sqrt(unit(rng));
+    // centre: start up to 1 m off the axis, close in on it while rising from 6.5 m to 1.5 m with
+    // a slow sway, heading drifting.
+    // wander: start 1.9-2.6 m off the axis at 6.5 m (the lamp hidden by the rim), close in,
+    // swing 1.5-2.2 m out at 30-40 % of the ascent (the lamp goes behind the rim or out of the
+    // image) and back, then rise to 1.5 m over the last 55 %, the heading swinging by +-0.3 rad
+    // at 0.3 Hz (the lamp's image moves tens of pixels per frame at 6 Hz near the top).
+    const bool wander = o.path == "wander";
+    const double r0 = wander ? 1.9 + 0.7 * unit(rng) : 1.0 * std::sqrt(unit(rng));
     const double bearing = 2.0 * M_PI * unit(rng);
     const double yaw0 = 2.0 * M_PI * unit(rng);
     const double sway_phase = 2.0 * M_PI * unit(rng);
+    const double swing = 1.5 + 0.7 * unit(rng);                    // [m]
+    const double swing_at = (0.3 + 0.1 * unit(rng)) * duration;   // [s]
+    const double swing_dir = 2.0 * M_PI * unit(rng);
     auto pose_at = [&](double t) {
       CameraPose p;
+      if (wander) {
+        const double r = r0 * std::exp(-t / 2.5);
+        const double g = swing * std::exp(-std::pow((t - swing_at) / 0.6, 2.0));
+        p.x = r * std::cos(bearing) + g * std::cos(swing_dir);
+        p.y = r * std::sin(bearing) + g * std::sin(swing_dir);
+        const double rise = std::clamp((t - 0.45 * duration) / (0.55 * duration), 0.0, 1.0);
+        p.depth = 6.5 - 5.0 * rise;
+        p.yaw = yaw0 + 0.3 * std::sin(2.0 * M_PI * 0.3 * t + sway_phase);
+        return p;
+      }
       const double r = r0 * std::exp(-t / 3.0);
       const double sway = 0.03 * std::sin(2.0 * M_PI * 0.2 * t + sway_phase);  // [m]
       p.x = r * std::cos(bearing) + sway;
@@ -184,10 +220,10 @@ int main(int argc, char** argv) {
         return 1;
       }
       const double stamp = stamp0 + t;
-      if (f.labelled) {
-        std::fprintf(labels, "%.9f,%.3f,%.3f\n", stamp, f.u, f.v);
+      if (f.in_view) {
+        std::fprintf(labels, "%.9f,%.3f,%.3f,%d\n", stamp, f.u, f.v, f.lit ? 1 : 0);
       } else {
-        std::fprintf(labels, "%.9f,,\n", stamp);
+        std::fprintf(labels, "%.9f,,,\n", stamp);
       }
       if (f.in_view) {
         std::fprintf(truth, "%.9f,%.3f,%.3f,1,%d\n", stamp, f.u, f.v, f.lit ? 1 : 0);

@@ -81,6 +81,7 @@ struct Run {
   long n = 0;
   int spirals = 0;
   long frames = 0;
+  double result_sigma = 0.0;  // [m] what the Dock result reports (the state machine's estimate)
 };
 
 endurance_mission::Setpoint toSetpoint(const DockCommand& c) {
@@ -106,6 +107,7 @@ endurance_mission::Setpoint toSetpoint(const DockCommand& c) {
 }
 
 Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
+           const std::string& scene_file,
            const std::shared_ptr<const endurance_sim::LakeWorld>& world,
            const endurance_sim::VehicleModel& sim_model,
            const endurance_mission::VehicleModel& ctl_model) {
@@ -151,6 +153,9 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   scene.blink_hz = 0.8 + 1.2 * unit(rng);
   scene.blink_phase = unit(rng);
   scene.seed = seed * 1000u + static_cast<unsigned>(index);
+  if (!scene_file.empty()) {
+    cam::loadSceneSpec(scene_file, &scene, &cs);  // checked once in main
+  }
   cam::UpwardCameraRenderer renderer(cs, scene);
   endurance_dock::CameraIntrinsics k;
   k.width = cs.width;
@@ -183,7 +188,10 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
     in.position = s.position.head<2>();
     in.depth = -s.position.z();
     in.yaw = std::atan2(rot(1, 0), rot(0, 0));
+    in.pitch = std::asin(std::clamp(-rot(2, 0), -1.0, 1.0));
+    in.roll = std::atan2(rot(2, 1), rot(2, 2));
     in.light_found = target.found && sim.time() - target_time <= kLightTimeout;
+    in.light_age = target.age + (sim.time() - target_time);
     in.theta_x = in.light_found ? target.theta_x : 0.0;
     in.theta_y = in.light_found ? target.theta_y : 0.0;
     return in;
@@ -232,6 +240,7 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   }
   run.time = sim.time();
   run.spirals = sm.spiralsFlown();
+  run.result_sigma = sm.lateralSigma();
   run.wall_contacts = sim.contacts().events(endurance_sim::Surface::kHoleWall);
   run.ice_contacts = sim.contacts().events(endurance_sim::Surface::kIce);
   run.top_z = sim.state().position.z() + half_height;
@@ -246,12 +255,15 @@ int main(int argc, char** argv) {
   int runs = 50;
   long seed_arg = 1;  // signed: "-1" is refused, not wrapped
   double rate = 6.0;  // [Hz] camera; 0 = 6 and 30 Hz alternately
+  std::string scene_file = std::string(LAKE_CONFIG_DIR) + "/sim_camera_hard.yaml";
   po::options_description options("usage: bench_dock_dynamics [options]");
   options.add_options()                                                     //
       ("runs", po::value(&runs)->value_name("N"), "ascents, [1, 10000]")    //
       ("seed", po::value(&seed_arg)->value_name("S"), "random seed, >= 0")  //
       ("rate", po::value(&rate)->value_name("HZ"),
-       "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)");
+       "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)")  //
+      ("scene", po::value(&scene_file)->value_name("FILE"),
+       "camera scene YAML (default config/sim_camera_hard.yaml; \"\" = the renderer's defaults)");
   po::variables_map vm;
   const std::string error = endurance_common::parseCommandLine(argc, argv, options, &vm);
   if (!error.empty()) {
@@ -278,17 +290,35 @@ int main(int argc, char** argv) {
     std::cerr << "bench_dock_dynamics: " << e.what() << "\n";
     return 1;
   }
+  if (!scene_file.empty()) {
+    try {
+      cam::SceneSpec scene;
+      cam::CameraSpec cs;
+      cam::loadSceneSpec(scene_file, &scene, &cs);
+    } catch (const std::exception& e) {
+      std::cerr << "bench_dock_dynamics: --scene " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::fprintf(stderr, "bench_dock_dynamics: camera scene %s\n",
+               scene_file.empty() ? "(renderer defaults)" : scene_file.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   int success = 0;
   double sum_sq = 0.0, max_offset = 0.0, sim_time = 0.0;
   long n = 0, frames = 0;
+  double sum_result_sq = 0.0;  // [m^2] the Dock result's lateral_sigma, squared, per ascent
+  int n_result = 0;
   unsigned wall = 0, ice = 0;
   for (int i = 0; i < runs; ++i) {
     const double r = rate > 0.0 ? rate : (i % 2 == 0 ? 6.0 : 30.0);
-    const Run run = ascent(i, seed, r, config_dir, world, sim_model, ctl_model);
+    const Run run = ascent(i, seed, r, config_dir, scene_file, world, sim_model, ctl_model);
     success += run.success ? 1 : 0;
     sum_sq += run.sum_sq;
     n += run.n;
+    if (run.done) {
+      sum_result_sq += run.result_sigma * run.result_sigma;
+      ++n_result;
+    }
     max_offset = std::max(max_offset, run.max_offset);
     wall += run.wall_contacts;
     ice += run.ice_contacts;
@@ -305,6 +335,8 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("BENCH dock_success_pct %.1f %%\n", 100.0 * success / runs);
   std::printf("BENCH dock_lateral_sigma_cm %.2f cm\n", n ? 100.0 * std::sqrt(sum_sq / n) : -1.0);
+  std::printf("BENCH dock_result_lateral_sigma_cm %.2f cm\n",
+              n_result ? 100.0 * std::sqrt(sum_result_sq / n_result) : -1.0);
   std::printf("BENCH dock_max_offset_in_hole_cm %.2f cm\n", 100.0 * max_offset);
   std::printf("BENCH dock_hole_wall_contacts %u count\n", wall);
   std::printf("BENCH dock_ice_contacts %u count\n", ice);

@@ -41,6 +41,25 @@ std::string UpwardCameraRenderer::validate(const CameraSpec& c, const SceneSpec&
     os << "attenuation = " << s.attenuation << " 1/m is outside [0, 5]";
   } else if (s.sun_spots < 0 || s.sun_spots > 100 || s.reflections < 0 || s.reflections > 100) {
     os << "sun_spots, reflections must be in [0, 100]";
+  } else if (!(s.sun_spot_min_radius > 0.0) || !(s.sun_spot_max_radius >= s.sun_spot_min_radius) ||
+             !(s.sun_spot_max_radius <= 2.0)) {
+    os << "sun_spot_min_radius, sun_spot_max_radius must satisfy 0 < min <= max <= 2 m";
+  } else if (!(s.sun_spot_min_level >= 0.0) || !(s.sun_spot_max_level >= s.sun_spot_min_level) ||
+             !(s.sun_spot_max_level <= 5000.0)) {
+    os << "sun_spot_min_level, sun_spot_max_level must satisfy 0 <= min <= max <= 5000 grey";
+  } else if (!(s.glints_per_frame >= 0.0) || !(s.glints_per_frame <= 50.0)) {
+    os << "glints_per_frame = " << s.glints_per_frame << " is outside [0, 50]";
+  } else if (!(s.glint_level >= 0.0) || !(s.glint_level <= 5000.0)) {
+    os << "glint_level = " << s.glint_level << " grey is outside [0, 5000]";
+  } else if (!(s.glint_radius_px >= 0.3) || !(s.glint_radius_px <= 10.0)) {
+    os << "glint_radius_px = " << s.glint_radius_px << " px is outside [0.3, 10]";
+  } else if (!(s.exposure_target > 0.0) || !(s.exposure_target <= 255.0)) {
+    os << "exposure_target = " << s.exposure_target << " grey is outside (0, 255]";
+  } else if (!(s.exposure_time_constant > 0.0) || !(s.exposure_time_constant <= 60.0)) {
+    os << "exposure_time_constant = " << s.exposure_time_constant << " s is outside (0, 60]";
+  } else if (!(s.exposure_gain_min > 0.0) || !(s.exposure_gain_max >= s.exposure_gain_min) ||
+             !(s.exposure_gain_max <= 100.0)) {
+    os << "exposure_gain_min, exposure_gain_max must satisfy 0 < min <= max <= 100";
   } else if (!(s.distractor_min_range >= 0.0) ||
              !(s.distractor_max_range > s.distractor_min_range) ||
              !(s.distractor_max_range <= 19.0)) {
@@ -92,7 +111,9 @@ UpwardCameraRenderer::UpwardCameraRenderer(const CameraSpec& camera, const Scene
     spots_.push_back(s);
   };
   for (int i = 0; i < scene_.sun_spots; ++i) {
-    place(0.05, 0.2, 0.5, 500.0, 900.0);  // sun through thin ice: large, some elongated
+    // Sun through thin ice: large, some elongated.
+    place(scene_.sun_spot_min_radius, scene_.sun_spot_max_radius, 0.5, scene_.sun_spot_min_level,
+          scene_.sun_spot_max_level);
   }
   for (int i = 0; i < scene_.reflections; ++i) {
     place(0.01, 0.03, 0.85, 350.0, 600.0);  // small round specular reflections
@@ -128,7 +149,21 @@ bool UpwardCameraRenderer::project(const CameraPose& pose, double x, double y, d
   return true;
 }
 
-void UpwardCameraRenderer::addDisc(double u, double v, double r, double level, double glow) {
+bool UpwardCameraRenderer::throughHole(const CameraPose& pose, double x, double y) const {
+  const double h = pose.depth - scene_.ice_depth;  // [m] camera below the ice underside
+  if (h <= 0.0) {
+    return true;  // inside the shaft: nothing but the shaft between camera and lamp
+  }
+  const double by = (x - cam_.cx) / cam_.fx * h;  // base_link offset on the ice plane
+  const double bx = -(y - cam_.cy) / cam_.fy * h;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const double mx = pose.x + c * bx - s * by - scene_.hole_x;
+  const double my = pose.y + s * bx + c * by - scene_.hole_y;
+  return mx * mx + my * my < scene_.hole_radius * scene_.hole_radius;
+}
+
+void UpwardCameraRenderer::addDisc(double u, double v, double r, double level, double glow,
+                                   const CameraPose* occlude) {
   const double sigma = 1.5 * std::max(r, 0.7);  // [px] halo width
   const int reach = static_cast<int>(std::ceil(r + 3.0 * sigma + 1.0));
   const int x0 = std::max(0, static_cast<int>(u) - reach);
@@ -141,6 +176,9 @@ void UpwardCameraRenderer::addDisc(double u, double v, double r, double level, d
       const double d = std::hypot(x - u, y - v);
       const double core = std::clamp(r - d + 0.5, 0.0, 1.0);  // anti-aliased lens edge
       const double halo = glow * std::exp(-0.5 * (d * d) / (sigma * sigma));
+      if (occlude != nullptr && !throughHole(*occlude, x, y)) {
+        continue;  // behind the ice at the rim
+      }
       p[x] += static_cast<float>(level * (core + halo));
     }
   }
@@ -209,10 +247,14 @@ void UpwardCameraRenderer::render(const CameraPose& pose, double t, Frame* out) 
   const bool in_front = project(pose, scene_.hole_x, scene_.hole_y, scene_.light_depth, &u, &v);
   bool through_shaft = true;
   if (pose.depth > scene_.ice_depth && in_front) {
-    // Where the line of sight crosses the ice underside, from the shaft axis.
-    const double k = (scene_.ice_depth - scene_.light_depth) / h_light;
-    const double off = std::hypot(pose.x - scene_.hole_x, pose.y - scene_.hole_y) * k;
-    through_shaft = off < scene_.hole_radius - scene_.light_radius;
+    if (scene_.rim_occlusion) {
+      through_shaft = throughHole(pose, u, v);  // the lamp's centre can be seen
+    } else {
+      // Where the line of sight crosses the ice underside, from the shaft axis.
+      const double k = (scene_.ice_depth - scene_.light_depth) / h_light;
+      const double off = std::hypot(pose.x - scene_.hole_x, pose.y - scene_.hole_y) * k;
+      through_shaft = off < scene_.hole_radius - scene_.light_radius;
+    }
   }
   const double r_px = in_front ? scene_.light_radius * cam_.fx / h_light : 0.0;
   f.u = u;
@@ -222,11 +264,12 @@ void UpwardCameraRenderer::render(const CameraPose& pose, double t, Frame* out) 
   const double lit = litFraction(t);
   f.lit = lit >= 0.5;
   f.labelled = f.in_view && f.lit;
-  if (in_front && through_shaft) {
+  const CameraPose* occlude = scene_.rim_occlusion ? &pose : nullptr;
+  if (in_front && (through_shaft || scene_.rim_occlusion)) {
     const double water_path = pose.depth - std::max(0.0, scene_.light_depth);  // [m]
     const double gain = std::exp(-scene_.attenuation * water_path);
     if (lit > 0.0) {
-      addDisc(u, v, r_px, scene_.light_level * gain * lit, scene_.light_glow);
+      addDisc(u, v, r_px, scene_.light_level * gain * lit, scene_.light_glow, occlude);
     }
     if (lit < 1.0) {
       // Specular glare on the dark lens: small, persistent while the lamp is off.
@@ -234,7 +277,7 @@ void UpwardCameraRenderer::render(const CameraPose& pose, double t, Frame* out) 
       project(pose, scene_.hole_x + scene_.glare_offset, scene_.hole_y, scene_.light_depth, &gu,
               &gv);
       addDisc(gu, gv, scene_.glare_radius * cam_.fx / h_light,
-              scene_.glare_level * gain * (1.0 - lit), 0.0);
+              scene_.glare_level * gain * (1.0 - lit), 0.0, occlude);
     }
   }
 
@@ -253,6 +296,38 @@ void UpwardCameraRenderer::render(const CameraPose& pose, double t, Frame* out) 
     kernel /= cv::sum(kernel)[0];
     cv::filter2D(work_, blurred_, -1, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
     std::swap(work_, blurred_);
+  }
+
+  // Transient glints: one frame each, anywhere.
+  if (scene_.glints_per_frame > 0.0) {
+    // Poisson count by inversion (small means).
+    const double limit = std::exp(-scene_.glints_per_frame);
+    double prod = rng_.uniform(0.0, 1.0);
+    int count = 0;
+    while (prod > limit && count < 200) {
+      ++count;
+      prod *= rng_.uniform(0.0, 1.0);
+    }
+    for (int i = 0; i < count; ++i) {
+      addDisc(rng_.uniform(0.0, w - 1.0), rng_.uniform(0.0, hgt - 1.0),
+              rng_.uniform(0.3, scene_.glint_radius_px),
+              scene_.glint_level * rng_.uniform(0.5, 1.0), 0.2);
+    }
+  }
+
+  // Auto exposure: the gain follows the previous frame's mean with a first-order lag.
+  if (scene_.auto_exposure) {
+    if (last_t_ >= 0.0 && t > last_t_ && last_mean_ > 0.0) {
+      const double wanted = std::clamp(gain_ * scene_.exposure_target / last_mean_,
+                                       scene_.exposure_gain_min, scene_.exposure_gain_max);
+      const double a = 1.0 - std::exp(-(t - last_t_) / scene_.exposure_time_constant);
+      gain_ += a * (wanted - gain_);
+    }
+    last_t_ = t;
+    cv::Mat clipped;
+    cv::min(work_ * gain_, 255.0, clipped);
+    last_mean_ = cv::mean(clipped)[0];
+    work_ *= gain_;
   }
 
   // Sensor noise: read noise plus shot noise growing with the signal.

@@ -13,8 +13,9 @@
 //             config/camera_up.yaml) or ~width, ~height, ~fx, ~fy, ~cx, ~cy; ~exposure [s],
 //             ~read_noise, ~shot_noise [grey]; the light ~light/depth [m, < 0 above the water],
 //             ~light/blink_hz, ~light/blink_phase [cycles], ~light/blink_duty; ~sun_spots,
-//             ~reflections, ~seed; ~labels_file: when set, a CSV `stamp,u,v` (one row per image,
-//             u, v empty where the lit light is not in the image), as a person labels by hand.
+//             ~reflections, ~seed; ~labels_file: when set, a CSV `stamp,u,v,lit` (one row per
+//             image: where the lamp is while it is in the image, lit 1 or 0 for its dark phase;
+//             u, v, lit empty where no lamp is in the image), the labels evaluate_tracker reads.
 //
 // Each frame is rendered when a ground-truth message at or past the next frame time arrives,
 // with that message's state and stamp (so the image stamp is exactly the sim time of the pose it
@@ -159,7 +160,7 @@ class UpwardCameraNode {
       if (labels_ == nullptr) {
         throw std::invalid_argument("~labels_file '" + labels + "' cannot be written");
       }
-      std::fprintf(labels_, "stamp,u,v\n");
+      std::fprintf(labels_, "stamp,u,v,lit\n");
     }
 
     info_.width = static_cast<uint32_t>(cam.width);
@@ -231,11 +232,11 @@ class UpwardCameraNode {
     info_pub_.publish(info_);
     image_pub_.publish(img);
     if (labels_ != nullptr) {
-      if (frame_.labelled) {
-        std::fprintf(labels_, "%u.%09u,%.3f,%.3f\n", img.header.stamp.sec, img.header.stamp.nsec,
-                     frame_.u, frame_.v);
+      if (frame_.in_view) {
+        std::fprintf(labels_, "%u.%09u,%.3f,%.3f,%d\n", img.header.stamp.sec,
+                     img.header.stamp.nsec, frame_.u, frame_.v, frame_.lit ? 1 : 0);
       } else {
-        std::fprintf(labels_, "%u.%09u,,\n", img.header.stamp.sec, img.header.stamp.nsec);
+        std::fprintf(labels_, "%u.%09u,,,\n", img.header.stamp.sec, img.header.stamp.nsec);
       }
       std::fflush(labels_);
     }

@@ -51,8 +51,32 @@ struct SceneSpec {
   int reflections = 8;                 // small specular reflections on ice crystals
   double distractor_min_range = 1.15;  // [m] from the axis (on the ice, outside the hole)
   double distractor_max_range = 2.5;   // [m]
+  // Sun patches (thin ice): semi-axis and radiance ranges, drawn uniformly.
+  double sun_spot_min_radius = 0.05;  // [m]
+  double sun_spot_max_radius = 0.2;   // [m]
+  double sun_spot_min_level = 500.0;  // [grey] before attenuation
+  double sun_spot_max_level = 900.0;  // [grey]
+  /// Transient specular glints (sun on ice crystals, particles): a Poisson number per frame,
+  /// each a small bright dot for one frame at a random place. 0 = none.
+  double glints_per_frame = 0.0;
+  double glint_level = 700.0;     // [grey]
+  double glint_radius_px = 1.2;   // [px] upper bound of the dot radius
+  /// Auto exposure: the sensor gain follows target / (mean of the previous frame) with a first
+  /// order lag, so the picture brightens under the hole's shadow and darkens over sunlit ice.
+  bool auto_exposure = false;
+  double exposure_target = 90.0;        // [grey] mean image level the gain aims at
+  double exposure_time_constant = 0.5;  // [s]
+  double exposure_gain_min = 0.5;       // [-]
+  double exposure_gain_max = 3.0;       // [-]
+  /// Per-pixel visibility of the lamp through the shaft: a lamp near the rim is partly hidden
+  /// (its visible part only is drawn). false = the lamp is drawn whole or not at all.
+  bool rim_occlusion = false;
   unsigned seed = 1;
 };
+
+/// Reads the scene's optional keys from a YAML map (the keys named as the fields above; unknown
+/// keys are refused). Throws naming the file, the field and its allowed range.
+void loadSceneSpec(const std::string& file, SceneSpec* scene, CameraSpec* camera);
 
 /// Vehicle state for one frame; the camera is at the vehicle origin looking straight up, the
 /// top of the image toward base_link +x.
@@ -105,7 +129,12 @@ class UpwardCameraRenderer {
   };
   bool project(const CameraPose& pose, double x, double y, double depth, double* u,
                double* v) const;
-  void addDisc(double u, double v, double r, double level, double glow);
+  /// occlude (optional): draw only the pixels whose line of sight from that camera pose crosses
+  /// the ice underside inside the hole (the rest of the lamp is behind the ice).
+  void addDisc(double u, double v, double r, double level, double glow,
+               const CameraPose* occlude = nullptr);
+  /// The line of sight through pixel (x, y) crosses the ice underside inside the hole.
+  bool throughHole(const CameraPose& pose, double x, double y) const;
   void addSpot(const CameraPose& pose, const Spot& s, double gain);
 
   CameraSpec cam_;
@@ -116,6 +145,9 @@ class UpwardCameraRenderer {
   std::vector<Spot> spots_;
   cv::RNG rng_;
   cv::Mat warped_, work_, noise_, blurred_;
+  double gain_ = 1.0;        // auto exposure gain
+  double last_t_ = -1.0;     // [s] time of the previous frame
+  double last_mean_ = -1.0;  // [grey] mean of the previous frame before noise
 };
 
 }  // namespace camera
