@@ -52,6 +52,7 @@ struct Ascent {
   endurance_dock::CameraIntrinsics camera;
   std::vector<cv::Mat> frames;
   std::vector<TruthRow> truth;
+  std::vector<endurance_dock::CameraMotion> motion;  // per frame when motion.csv exists
 };
 
 std::vector<std::string> listDir(const std::string& dir) {
@@ -133,6 +134,31 @@ bool loadAscent(const std::string& dir, Ascent* a) {
     }
     a->frames.push_back(img);
     a->truth.push_back(r);
+  }
+  std::ifstream motion(dir + "/motion.csv");
+  if (motion && std::getline(motion, line)) {
+    while (std::getline(motion, line)) {
+      const auto c = splitCsv(line);
+      if (c.size() < 8) {
+        continue;
+      }
+      endurance_dock::CameraMotion m;
+      m.valid = true;
+      m.vx = std::stod(c[1]);
+      m.vy = std::stod(c[2]);
+      m.vz = std::stod(c[3]);
+      m.wx = std::stod(c[4]);
+      m.wy = std::stod(c[5]);
+      m.wz = std::stod(c[6]);
+      m.range = std::stod(c[7]);
+      m.ice_range = c.size() >= 9 ? std::stod(c[8]) : 0.0;
+      a->motion.push_back(m);
+    }
+    if (a->motion.size() != a->truth.size()) {
+      std::cerr << "bench_dock: " << dir << "/motion.csv has " << a->motion.size()
+                << " rows for " << a->truth.size() << " frames: ignored\n";
+      a->motion.clear();
+    }
   }
   if (a->truth.size() >= 2) {
     a->rate = (a->truth.size() - 1) / (a->truth.back().stamp - a->truth.front().stamp);
@@ -262,6 +288,7 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep, doubl
   endurance_dock::CameraModel cam(a.camera);
   CandidateExtractor ex(ep, cam);
   LightTracker tracker;
+  tracker.setCamera(a.camera);
   std::vector<Candidate> cs;
   std::vector<endurance_dock::FrameAnswer> answers;
   std::vector<endurance_dock::LabelRow> labels;
@@ -269,7 +296,9 @@ Table evaluate(const Ascent& a, const endurance_dock::ExtractorParams& ep, doubl
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
     const TruthRow& r = a.truth[i];
     ex.extract(a.frames[i], &cs);
-    const Target tg = tracker.update(cs, r.stamp, &ex.rejected());
+    const bool use_motion = !a.motion.empty() && std::getenv("ENDURANCE_DOCK_NO_MOTION") == nullptr;
+    const Target tg =
+        tracker.update(cs, r.stamp, &ex.rejected(), use_motion ? &a.motion[i] : nullptr);
     ++t.frames;
     t.mean_candidates += static_cast<double>(cs.size());
     endurance_dock::FrameAnswer fa;

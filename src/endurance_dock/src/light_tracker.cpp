@@ -33,6 +33,10 @@ std::string TrackerParams::validate() const {
     os << "max_tracks = " << max_tracks << " is outside [1, 1024]";
   } else if (!(max_age >= 0.05) || !(max_age <= 10.0)) {
     os << "max_age = " << max_age << " s is outside [0.05, 10]";
+  } else if (!(motion_gate > 0.0) || !(motion_gate <= M_PI)) {
+    os << "motion_gate = " << motion_gate << " rad is outside (0, pi]";
+  } else if (!(motion_gate_fraction >= 0.0) || !(motion_gate_fraction <= 5.0)) {
+    os << "motion_gate_fraction = " << motion_gate_fraction << " is outside [0, 5]";
   }
   return os.str();
 }
@@ -231,8 +235,56 @@ int LightTracker::allocateTrack(double stamp) {
   return slot;
 }
 
+namespace {
+// One image interval of the point-feature flow at range z (sub-stepped: at 6 Hz up close the
+// flow is far from linear over a frame). x, y: normalised image coordinates.
+void flow(const CameraMotion& m, double z, double dt, double* x, double* y) {
+  constexpr int kSteps = 4;
+  const double h = dt / kSteps;
+  for (int k = 0; k < kSteps; ++k) {
+    const double iz = 1.0 / std::max(0.05, z);
+    const double a = *x, b = *y;
+    const double dx = (-m.vx + a * m.vz) * iz + a * b * m.wx - (1.0 + a * a) * m.wy + b * m.wz;
+    const double dy = (-m.vy + b * m.vz) * iz + (1.0 + b * b) * m.wx - a * b * m.wy - a * m.wz;
+    *x += h * dx;
+    *y += h * dy;
+    z -= h * m.vz;
+  }
+}
+}  // namespace
+
+void LightTracker::predict(const CameraMotion& m, double dt) {
+  for (Track& t : tracks_) {
+    if (!t.active) {
+      continue;
+    }
+    const double x0 = std::tan(t.theta_x), y0 = std::tan(t.theta_y);
+    double x = x0, y = y0;
+    flow(m, m.range, dt, &x, &y);
+    double xi = x, yi = y;
+    if (m.ice_range > 0.0 && m.ice_range < m.range) {
+      xi = x0;
+      yi = y0;
+      flow(m, m.ice_range, dt, &xi, &yi);
+    }
+    t.theta_x = std::atan(x);
+    t.theta_y = std::atan(y);
+    t.alt_x = std::atan(xi);
+    t.alt_y = std::atan(yi);
+    t.u = static_cast<float>(camera_.fx * x + camera_.cx);
+    t.v = static_cast<float>(camera_.fy * y + camera_.cy);
+    const double moved = std::max(std::hypot(t.theta_x - std::atan(x0), t.theta_y - std::atan(y0)),
+                                  std::hypot(t.alt_x - std::atan(x0), t.alt_y - std::atan(y0)));
+    t.gate = static_cast<float>(params_.motion_gate + params_.motion_gate_fraction * moved);
+    // The edge distance of the prediction: a track predicted out of the image has left it.
+    t.edge_distance = std::min(std::min(t.u, static_cast<float>(camera_.width - 1) - t.u),
+                               std::min(t.v, static_cast<float>(camera_.height - 1) - t.v)) -
+                      t.radius;
+  }
+}
+
 Target LightTracker::update(const std::vector<Candidate>& candidates, double stamp,
-                            const std::vector<Candidate>* rejected) {
+                            const std::vector<Candidate>* rejected, const CameraMotion* motion) {
   if (!std::isfinite(stamp) || (have_stamp_ && stamp < last_stamp_)) {
     reset();
     if (!std::isfinite(stamp)) {
@@ -242,6 +294,12 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   if (have_stamp_ && stamp > last_stamp_) {
     const double dt = stamp - last_stamp_;
     frame_period_ = frame_period_ > 0.0 ? 0.9 * frame_period_ + 0.1 * dt : dt;
+  }
+  const bool moving = motion != nullptr && motion->valid && std::isfinite(motion->range) &&
+                      motion->range > 0.0 && std::isfinite(motion->vx + motion->vy + motion->vz +
+                                                           motion->wx + motion->wy + motion->wz);
+  if (moving && have_stamp_ && stamp > last_stamp_) {
+    predict(*motion, stamp - last_stamp_);
   }
   have_stamp_ = true;
   last_stamp_ = stamp;
@@ -263,10 +321,21 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     }
     for (int ci = 0; ci < nc; ++ci) {
       const Candidate& c = candidates[ci];
-      const double dx = c.theta_x - t.theta_x;
-      const double dy = c.theta_y - t.theta_y;
+      double dx = c.theta_x - t.theta_x;
+      double dy = c.theta_y - t.theta_y;
+      if (moving) {
+        // Distance to the segment between the predictions at the lamp's and the ice's range.
+        const double sx = t.alt_x - t.theta_x, sy = t.alt_y - t.theta_y;
+        const double len2 = sx * sx + sy * sy;
+        if (len2 > 1e-12) {
+          const double k = std::clamp((dx * sx + dy * sy) / len2, 0.0, 1.0);
+          dx -= k * sx;
+          dy -= k * sy;
+        }
+      }
       const double d2 = dx * dx + dy * dy;
-      if (d2 > gate2) {
+      const double g2 = moving ? static_cast<double>(t.gate) * t.gate : gate2;
+      if (d2 > g2) {
         continue;
       }
       const float ra = t.radius + 0.5F;

@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
     FILE* labels = std::fopen((d + "/labels.csv").c_str(), "w");
     FILE* truth = std::fopen((d + "/truth.csv").c_str(), "w");
     FILE* camf = std::fopen((d + "/camera.csv").c_str(), "w");
-    if (labels == nullptr || truth == nullptr || camf == nullptr) {
+    FILE* motion = std::fopen((d + "/motion.csv").c_str(), "w");
+    if (labels == nullptr || truth == nullptr || camf == nullptr || motion == nullptr) {
       std::cerr << "render_frames: cannot write in " << d << "\n";
       return 1;
     }
@@ -169,6 +170,9 @@ int main(int argc, char** argv) {
     std::fclose(camf);
     std::fprintf(labels, "stamp,u,v,lit\n");
     std::fprintf(truth, "stamp,u,v,in_view,lit\n");
+    // The camera's motion as the vehicle's IMU and odometry give it, in the optical frame (x
+    // right = base +y, y down = base -x, z up), and the range to the lamp along the axis.
+    std::fprintf(motion, "stamp,vx,vy,vz,wx,wy,wz,range,ice_range\n");
 
     // centre: start up to 1 m off the axis, close in on it while rising from 6.5 m to 1.5 m with
     // a slow sway, heading drifting.
@@ -212,6 +216,14 @@ int main(int argc, char** argv) {
       const CameraPose q = pose_at(t + 0.01);
       p.vx = (q.x - p.x) / 0.01;
       p.vy = (q.y - p.y) / 0.01;
+      {
+        const double c = std::cos(p.yaw), sn = std::sin(p.yaw);
+        const double bvx = c * p.vx + sn * p.vy;  // base_link velocity
+        const double bvy = -sn * p.vx + c * p.vy;
+        std::fprintf(motion, "%.9f,%.6f,%.6f,%.6f,0,0,%.6f,%.6f,%.6f\n", stamp0 + t, bvy, -bvx,
+                     -(q.depth - p.depth) / 0.01, (q.yaw - p.yaw) / 0.01,
+                     p.depth - scene.light_depth, std::max(0.0, p.depth - scene.ice_depth));
+      }
       renderer.render(p, t, &f);
       char name[64];
       std::snprintf(name, sizeof(name), "/frame_%06d.%s", k, o.format.c_str());
@@ -233,6 +245,7 @@ int main(int argc, char** argv) {
     }
     std::fclose(labels);
     std::fclose(truth);
+    std::fclose(motion);
     std::cerr << "render_frames: " << d << ": " << n << " frames at " << rate << " Hz, blink "
               << scene.blink_hz << " Hz\n";
   }

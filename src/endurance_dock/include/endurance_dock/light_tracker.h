@@ -4,9 +4,26 @@
 #include <string>
 #include <vector>
 
+#include "endurance_dock/camera_model.h"
 #include "endurance_dock/candidate_extractor.h"
 
 namespace endurance_dock {
+
+/// The camera's motion at an image, from the vehicle's angular rates (imu/data) and velocity
+/// (nav/odom), in the camera's optical frame (x right, y down, z along the view, i.e. up), and
+/// the range to the lamp along the optical axis. With it the tracker predicts where each track's
+/// image moves (the point-feature interaction matrix at that range) and gates tightly around the
+/// prediction; without it (valid = false) it gates match_gate around the last position.
+struct CameraMotion {
+  bool valid = false;
+  double vx = 0.0, vy = 0.0, vz = 0.0;  // [m/s] camera velocity, optical frame (vz > 0: rising)
+  double wx = 0.0, wy = 0.0, wz = 0.0;  // [rad/s] camera angular rate, optical frame
+  double range = 0.0;                   // [m] to the lamp along the optical axis (> 0)
+  /// [m] to the ice underside along the axis (0: unknown or above it). Distractors on the ice
+  /// move faster in the image than the lamp beyond it; a track's gate spans the predictions at
+  /// both ranges, so neither a lamp nor a sun patch is lost to the prediction.
+  double ice_range = 0.0;
+};
 
 struct TrackerParams {
   /// Time span of each track's seen/unseen history: the seed kept 24 frames at ~6 Hz. The span,
@@ -35,6 +52,10 @@ struct TrackerParams {
   /// observations so far (+ half a frame), nor while it was last seen within edge_margin of the
   /// image edge (it may have left the view). [s, 0.05..10]
   double max_age = 1.0;
+  /// With camera motion: the gate around each track's predicted direction is
+  /// motion_gate + motion_gate_fraction x the predicted displacement since its last update.
+  double motion_gate = 0.035;        // [rad, (0, pi]] 2 deg
+  double motion_gate_fraction = 0.3; // [-, 0..5]
 
   std::string validate() const;
 };
@@ -76,8 +97,13 @@ class LightTracker {
   /// rejected: the extractor's rejected blobs (optional): an unmatched track on one of similar
   /// or larger size is obscured, not unseen (a sun patch crossing the area or roundness gate
   /// as it grows does not blink).
+  /// motion (optional): the camera's motion at this image (see CameraMotion).
   Target update(const std::vector<Candidate>& candidates, double stamp,
-                const std::vector<Candidate>* rejected = nullptr);
+                const std::vector<Candidate>* rejected = nullptr,
+                const CameraMotion* motion = nullptr);
+  /// The pinhole (distortion ignored) used to turn predicted directions into pixels and to tell
+  /// a prediction out of the image. Default: CameraIntrinsics().
+  void setCamera(const CameraIntrinsics& k) { camera_ = k; }
   void reset();
   /// Changes the gates and threshold while running (the rest of the parameters size the
   /// buffers). Throws std::invalid_argument, leaving the parameters unchanged, when invalid.
@@ -104,6 +130,8 @@ class LightTracker {
     double theta_x = 0.0, theta_y = 0.0;
     double last_seen = 0.0;  // [s]
     double max_gap = 0.0;    // [s] longest interval between two observations so far
+    float gate = 0.0F;       // [rad] match gate this image (motion prediction)
+    double alt_x = 0.0, alt_y = 0.0;  // [rad] predicted direction at the ice range
     bool seen_now = false;
     // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
     int head = 0;  // index of the oldest entry
@@ -136,6 +164,8 @@ class LightTracker {
   std::vector<int> cand_degree_;
   std::vector<int> cand_match_;
   std::vector<int> track_match_;
+  void predict(const CameraMotion& m, double dt);
+  CameraIntrinsics camera_;
   uint32_t next_id_ = 1;
   uint32_t current_target_ = 0;
   bool have_stamp_ = false;
