@@ -16,3 +16,12 @@ score_threshold: 4      # [1..1000] seen/unseen transitions that make a blinking
 max_tracks: 64          # [1..1024]
 max_age: 1.0            # [s, 0.05..10] a track unobserved longer is not reported (stale): longer
                         # than the dark phase of the slowest blink (0.625 s at 0.8 Hz) + a 6 Hz frame
+motion_gate: 0.035      # [rad, (0, pi]] with camera motion: gate around each track's predicted
+                        # direction (2 deg) ...
+motion_gate_fraction: 0.3   # [0..5] ... + this share of the predicted displacement
+motion:                 # camera motion from imu/data (angular rates in base_link) and nav/odom
+  enabled: true         # false: the paper's fixed match_gate only
+  light_depth: -0.5     # [m, -10..10] the lamp (above the water in the shaft)
+  ice_depth: 3.5        # [m, 0..50] ice underside around the hole (distractors' range)
+  camera_height: 0.85   # [m, -5..5] camera above base_link (endurance.urdf)
+  timeout: 0.5          # [s, (0, 10]] older imu/data or nav/odom: no prediction (fixed gate)

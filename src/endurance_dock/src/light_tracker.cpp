@@ -171,6 +171,10 @@ bool LightTracker::fresh(const Track& t, double stamp) const {
   if (t.max_gap > 0.0 && age > t.max_gap + 0.5 * frame_period_ + kStampEpsilon) {
     return false;  // unobserved longer than any blink gap of this light so far
   }
+  const double lit = t.last_seen - t.run_start + frame_period_;
+  if (t.min_lit > 0.0 && lit < t.min_lit - 1.5 * frame_period_ - kStampEpsilon) {
+    return false;  // gone before its lit phase was over: hidden, not dark
+  }
   return t.edge_distance >= params_.edge_margin;  // near the edge: it may have left the view
 }
 
@@ -378,7 +382,18 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.edge_distance = c.edge_distance;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
-      t.max_gap = std::max(t.max_gap, stamp - t.last_seen);
+      const double gap = stamp - t.last_seen;
+      t.max_gap = std::max(t.max_gap, gap);
+      if (gap > 1.5 * frame_period_ + kStampEpsilon) {
+        // A new seen run after a dark one: the previous run is complete (the first one after
+        // birth may have begun mid-phase, so it does not count).
+        const double lit = t.last_seen - t.run_start + frame_period_;
+        if (t.seen_runs >= 2 && (t.min_lit <= 0.0 || lit < t.min_lit)) {
+          t.min_lit = lit;
+        }
+        t.run_start = stamp;
+        ++t.seen_runs;
+      }
       t.last_seen = stamp;
     }
     const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
@@ -418,6 +433,8 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     t.theta_x = c.theta_x;
     t.theta_y = c.theta_y;
     t.last_seen = stamp;
+    t.run_start = stamp;
+    t.seen_runs = 1;
     t.seen_now = true;
     push(ti, stamp - kBirthOffset, 2);
     push(ti, stamp, 1);

@@ -370,25 +370,91 @@ TEST(LightTracker, ALightThatVanishesIsNotReportedOnceStale) {
 TEST(LightTracker, ALightLeavingAtTheEdgeIsNotReportedWhenUnseen) {
   // Blinking well inside the image, last seen within edge_margin of the edge, then gone: an
   // unmatched track last seen that close to the edge may have left the view: not reported.
-  // The same light last seen well inside is reported through the dark frame that follows.
+  // The same light last seen well inside, at the end of a whole lit phase, is reported through
+  // the dark frame that follows.
   for (const float last_edge : {4.0F, 40.0F}) {
     LightTracker tracker;
     bool found = false;
-    for (int i = 0; i <= 30; ++i) {  // frame 30 (5.0 s) is lit
+    for (int i = 0; i <= 32; ++i) {  // frames 30-32 (5.0-5.33 s): a whole lit phase
       const double stamp = i / 6.0;
       std::vector<Candidate> cs;
       if (std::fmod(stamp, 1.0) < 0.5) {
         Candidate c = cand(0.3, 0.0, 4);
-        c.edge_distance = i == 30 ? last_edge : 40.0F;
+        c.edge_distance = i == 32 ? last_edge : 40.0F;
         cs.push_back(c);
       }
       found = tracker.update(cs, stamp).found || found;
     }
     EXPECT_TRUE(found);
-    const Target after = tracker.update({}, 31.0 / 6.0);
+    const Target after = tracker.update({}, 33.0 / 6.0);  // dark, as the blink says
     EXPECT_EQ(after.found, last_edge > tracker.params().edge_margin) << "edge " << last_edge;
   }
   TrackerParams p;
   p.max_age = 0.0;
   EXPECT_NE(p.validate().find("max_age"), std::string::npos);
+}
+
+TEST(LightTracker, MotionPredictionKeepsAFastMovingLampsTrack) {
+  // The camera yaws at 2.5 rad/s 1.5 m below the lamp, the lamp 0.45 (normalised) off the axis:
+  // at 6 Hz its image swings 0.19 rad a frame about the axis, beyond the 10 deg gate. With the
+  // camera's motion its track keeps its identity and locks within 2 s of the lamp coming into
+  // view; without it every lit frame starts a new track, and nothing scores until the lamp
+  // comes round to an old track again (one turn, 2.5 s).
+  endurance_dock::CameraMotion m;
+  m.valid = true;
+  m.wz = 2.5;
+  m.range = 1.5;
+  const double dt = 1.0 / 6.0;
+  for (const bool with_motion : {true, false}) {
+    LightTracker tracker;
+    double first_found = -1.0;
+    uint32_t id = 0;
+    bool id_changed = false;
+    for (int i = 0; i < 36; ++i) {
+      const double stamp = i * dt;
+      const double a = m.wz * stamp;  // image rotation: dx/dt = y wz, dy/dt = -x wz
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp, 1.0) < 0.5) {
+        cs.push_back(cand(std::atan(0.45 * std::cos(a)), std::atan(-0.45 * std::sin(a)), 5));
+      }
+      const Target t = tracker.update(cs, stamp, nullptr, with_motion ? &m : nullptr);
+      if (t.found) {
+        if (first_found < 0.0) {
+          first_found = stamp;
+        }
+        id_changed = id_changed || (id != 0 && t.track_id != id);
+        id = t.track_id;
+      }
+    }
+    SCOPED_TRACE(with_motion ? "with motion" : "without motion");
+    if (with_motion) {
+      EXPECT_GE(first_found, 0.0);
+      EXPECT_LE(first_found, 2.0);
+      EXPECT_FALSE(id_changed);
+    } else {
+      EXPECT_TRUE(first_found < 0.0 || first_found > 2.0) << first_found;
+    }
+  }
+  TrackerParams p;
+  p.motion_gate = 0.0;
+  EXPECT_NE(p.validate().find("motion_gate"), std::string::npos);
+}
+
+TEST(LightTracker, ALightGoneBeforeItsLitPhaseEndsIsHiddenNotDark) {
+  // 1 Hz at 30 Hz, lit phases of 0.5 s. The lamp is hidden by the rim 0.1 s into a lit phase:
+  // it is not reported (a blink would have kept it lit for 0.4 s more). The same lamp going dark
+  // at the end of its lit phase is reported through the dark phase.
+  for (const double hidden_at : {6.1, 6.5}) {
+    LightTracker tracker;
+    Target t;
+    for (int i = 0; i < 6 * 30 + 18; ++i) {  // to 6.57 s: dark for either
+      const double stamp = i / 30.0;
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp + 1e-9, 1.0) < 0.5 && stamp < hidden_at - 1e-9) {
+        cs.push_back(cand(0.0, 0.05, 5));
+      }
+      t = tracker.update(cs, stamp);
+    }
+    EXPECT_EQ(t.found, hidden_at > 6.3) << "hidden at " << hidden_at;
+  }
 }

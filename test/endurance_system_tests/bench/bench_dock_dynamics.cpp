@@ -167,6 +167,7 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   const endurance_dock::ExtractorParams extractor_params;
   endurance_dock::CandidateExtractor extractor(extractor_params, endurance_dock::CameraModel(k));
   endurance_dock::LightTracker tracker;
+  tracker.setCamera(k);
   std::vector<endurance_dock::Candidate> candidates;
   cam::Frame frame;
 
@@ -208,7 +209,18 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
           s.position, s.orientation, s.linear_velocity, Eigen::Vector3d(0.0, 0.0, kCameraMount));
       renderer.render(pose, sim.time(), &frame);
       extractor.extract(frame.image, &candidates);
-      target = tracker.update(candidates, sim.time(), &extractor.rejected());
+      // The camera's motion as imu/data and nav/odom give it, in the optical frame (x = base
+      // +y, y = base -x, z = base +z). The renderer draws the view without roll and pitch, so
+      // only the yaw rate is passed of the angular rates.
+      endurance_dock::CameraMotion motion;
+      motion.valid = true;
+      motion.vx = s.linear_velocity.y();
+      motion.vy = -s.linear_velocity.x();
+      motion.vz = s.linear_velocity.z();
+      motion.wz = s.angular_velocity.z();
+      motion.range = pose.depth - scene.light_depth;
+      motion.ice_range = std::max(0.0, pose.depth - draft);
+      target = tracker.update(candidates, sim.time(), &extractor.rejected(), &motion);
       target_time = sim.time();
       ++run.frames;
     }

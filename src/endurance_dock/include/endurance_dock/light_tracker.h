@@ -50,7 +50,9 @@ struct TrackerParams {
   /// (0.625 s at 0.8 Hz and 50 % duty) plus one frame at 6 Hz (0.17 s). Within it, a track is
   /// also not reported once unobserved for longer than the longest interval between two of its
   /// observations so far (+ half a frame), nor while it was last seen within edge_margin of the
-  /// image edge (it may have left the view). [s, 0.05..10]
+  /// image edge (it may have left the view), nor when it vanished while its lit phase was still
+  /// due to last (its seen run shorter than its shortest complete one by more than 1.5 frames:
+  /// hidden by the rim, not dark). [s, 0.05..10]
   double max_age = 1.0;
   /// With camera motion: the gate around each track's predicted direction is
   /// motion_gate + motion_gate_fraction x the predicted displacement since its last update.
@@ -132,6 +134,9 @@ class LightTracker {
     double max_gap = 0.0;    // [s] longest interval between two observations so far
     float gate = 0.0F;       // [rad] match gate this image (motion prediction)
     double alt_x = 0.0, alt_y = 0.0;  // [rad] predicted direction at the ice range
+    double run_start = 0.0;           // [s] first observation of the current (or last) seen run
+    double min_lit = 0.0;             // [s] shortest complete seen run so far (0: none yet)
+    int seen_runs = 0;                // seen runs begun (the first one may be cut short)
     bool seen_now = false;
     // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
     int head = 0;  // index of the oldest entry

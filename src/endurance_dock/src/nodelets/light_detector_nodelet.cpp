@@ -1,7 +1,10 @@
 // Light detector nodelet: upward camera image (+ camera_info) in through image_transport,
 // endurance_msgs/LightTarget out, and a debug image (candidates red, target blue) published only
 // while someone subscribes, and camera_frustum (visualization_msgs/Marker in the image frame,
-// latched, at most 1 Hz). A thin wrapper over CandidateExtractor and LightTracker.
+// latched, at most 1 Hz). A thin wrapper over CandidateExtractor and LightTracker. With fresh
+// imu/data (angular rates, taken in base_link) and nav/odom (depth, twist in base_link) the
+// tracker is given the camera's motion and the ranges to the lamp and the ice, and gates around
+// each track's predicted image motion; without them it gates match_gate (10 deg) as the paper.
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -10,7 +13,9 @@
 #include <endurance_dock/LightDetectorConfig.h>
 #include <endurance_msgs/LightTarget.h>
 #include <image_transport/image_transport.h>
+#include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
+#include <sensor_msgs/Imu.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -20,6 +25,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -76,6 +84,15 @@ class LightDetectorNodelet : public nodelet::Nodelet {
         static_cast<int>(params.integer("score_threshold", tp.score_threshold, 1, 1000));
     tp.max_tracks = static_cast<int>(params.integer("max_tracks", tp.max_tracks, 1, 1024));
     tp.max_age = params.number("max_age", tp.max_age, 0.05, 10.0, "s");
+    tp.motion_gate = params.number("motion_gate", tp.motion_gate, Range::aboveTo(0.0, M_PI), "rad");
+    tp.motion_gate_fraction =
+        params.number("motion_gate_fraction", tp.motion_gate_fraction, 0.0, 5.0);
+    // Motion prediction: the lamp's and the ice's depth, the camera above base_link.
+    use_motion_ = params.flag("motion/enabled", true);
+    light_depth_ = params.number("motion/light_depth", light_depth_, -10.0, 10.0, "m");
+    ice_depth_ = params.number("motion/ice_depth", ice_depth_, 0.0, 50.0, "m");
+    camera_height_ = params.number("motion/camera_height", camera_height_, -5.0, 5.0, "m");
+    motion_timeout_ = params.number("motion/timeout", motion_timeout_, Range::aboveTo(0.0, 10.0), "s");
     extractor_ = std::make_unique<CandidateExtractor>(ep);
     tracker_ = std::make_unique<LightTracker>(tp);
     // Diagnostics: image rate, rejected images, and what the tracker holds.
@@ -129,6 +146,23 @@ class LightDetectorNodelet : public nodelet::Nodelet {
     debug_pub_ = it_->advertise("light_debug", 1);
     frustum_pub_ = nh.advertise<visualization_msgs::Marker>("camera_frustum", 1, true);
     sub_ = it_->subscribeCamera("image_raw", 2, &LightDetectorNodelet::onImage, this);
+    if (use_motion_) {
+      imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
+          "imu/data", 20, [this](const sensor_msgs::Imu::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(motion_mutex_);
+            rate_ = Eigen::Vector3d(m->angular_velocity.x, m->angular_velocity.y,
+                                    m->angular_velocity.z);
+            imu_time_ = ros::Time::now();
+          });
+      odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
+          "nav/odom", 20, [this](const nav_msgs::Odometry::ConstPtr& m) {
+            std::lock_guard<std::mutex> lock(motion_mutex_);
+            velocity_ = Eigen::Vector3d(m->twist.twist.linear.x, m->twist.twist.linear.y,
+                                        m->twist.twist.linear.z);
+            depth_ = -m->pose.pose.position.z;
+            odom_time_ = ros::Time::now();
+          });
+    }
     endurance_common::warnUnread(params, getName());
   }
 
@@ -164,6 +198,7 @@ class LightDetectorNodelet : public nodelet::Nodelet {
       return;
     }
     extractor_->setCamera(CameraModel(k));
+    tracker_->setCamera(k);
     last_info_ = info;
     have_info_ = true;
   }
@@ -187,8 +222,28 @@ class LightDetectorNodelet : public nodelet::Nodelet {
       ++bad_images_;
       NODELET_WARN_THROTTLE(5.0, "light_detector: image rejected (too many bright runs)");
     }
-    const Target t =
-        tracker_->update(candidates_, image->header.stamp.toSec(), &extractor_->rejected());
+    CameraMotion motion;
+    if (use_motion_) {
+      std::lock_guard<std::mutex> lock(motion_mutex_);
+      const ros::Time now = ros::Time::now();
+      const bool fresh = !imu_time_.isZero() && !odom_time_.isZero() &&
+                         (now - imu_time_).toSec() <= motion_timeout_ &&
+                         (now - odom_time_).toSec() <= motion_timeout_;
+      // base_link -> optical: x = base +y, y = base -x, z = base +z (the URDF's mount).
+      motion.valid = fresh && velocity_.allFinite() && rate_.allFinite() && std::isfinite(depth_);
+      motion.vx = velocity_.y();
+      motion.vy = -velocity_.x();
+      motion.vz = velocity_.z();
+      motion.wx = rate_.y();
+      motion.wy = -rate_.x();
+      motion.wz = rate_.z();
+      const double camera_depth = depth_ - camera_height_;
+      motion.range = camera_depth - light_depth_;
+      motion.ice_range = std::max(0.0, camera_depth - ice_depth_);
+      motion.valid = motion.valid && motion.range > 0.0;
+    }
+    const Target t = tracker_->update(candidates_, image->header.stamp.toSec(),
+                                      &extractor_->rejected(), &motion);
 
     endurance_msgs::LightTarget msg;
     msg.header = image->header;
@@ -287,6 +342,18 @@ class LightDetectorNodelet : public nodelet::Nodelet {
   ros::Publisher frustum_pub_;
   ros::Time last_frustum_;
   std::vector<Candidate> candidates_;
+  // Camera motion from imu/data and nav/odom.
+  bool use_motion_ = true;
+  double light_depth_ = -0.5;    // [m] the lamp, above the water in the shaft
+  double ice_depth_ = 3.5;       // [m] ice underside around the hole
+  double camera_height_ = 0.85;  // [m] camera above base_link
+  double motion_timeout_ = 0.5;  // [s] older imu/data or nav/odom: no motion prediction
+  std::mutex motion_mutex_;
+  ros::Subscriber imu_sub_, odom_sub_;
+  Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();      // [rad/s] base_link
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();  // [m/s] base_link
+  double depth_ = 0.0;                                  // [m] base_link, positive down
+  ros::Time imu_time_, odom_time_;
   sensor_msgs::CameraInfo last_info_;
   bool have_info_ = false;
 };
