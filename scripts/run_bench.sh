@@ -8,12 +8,15 @@ source devel/setup.bash
 out=build/bench
 mkdir -p "$out"
 status=0
-# Frames for the docking detector benchmark come from the simulator's camera renderer.
+# Frames for the docking detector benchmark come from the simulator's camera renderer: the harder
+# camera (config/sim_camera_hard.yaml) on the wandering ascents, render seed 2 (the bench seed;
+# the tracker was tuned on seed 1, never on 2).
 if [ -x devel/lib/endurance_sim/render_frames ]; then
   export ENDURANCE_DOCK_FRAMES="$PWD/$out/dock_frames"
   rm -rf "$ENDURANCE_DOCK_FRAMES"
-  devel/lib/endurance_sim/render_frames --out "$ENDURANCE_DOCK_FRAMES" --ascents 30 --rate 0 \
-    --duration 6 > "$out/render_frames.log" 2>&1 \
+  devel/lib/endurance_sim/render_frames --out "$ENDURANCE_DOCK_FRAMES" --ascents 12 --rate 0 \
+    --duration 10 --seed 2 --scene config/sim_camera_hard.yaml --path wander \
+    > "$out/render_frames.log" 2>&1 \
     || echo "bench: render_frames failed (see $out/render_frames.log)" >&2
 fi
 for exe in devel/lib/*/bench_*; do

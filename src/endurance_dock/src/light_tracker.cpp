@@ -164,7 +164,12 @@ bool LightTracker::fresh(const Track& t, double stamp) const {
   if (t.seen_now) {
     return true;
   }
-  const double age = stamp - t.last_seen;
+  if (t.last_covered >= stamp - kStampEpsilon) {
+    // Riding along a larger or rejected blob in this image (the lamp blooming up close, or
+    // inside a glint): observed, though not as a candidate.
+    return t.edge_distance >= params_.edge_margin;
+  }
+  const double age = stamp - std::max(t.last_seen, t.last_covered);
   if (age > params_.max_age + kStampEpsilon) {
     return false;
   }
@@ -403,6 +408,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       // Hidden inside a larger light, or on a blob that failed a gate: ride along with it and
       // record nothing.
       const Candidate& c = cover >= 0 ? candidates[cover] : (*rejected)[obscure];
+      t.last_covered = stamp;  // something bright is there: an observation for its age
       t.u = c.u;
       t.v = c.v;
       t.theta_x = c.theta_x;
@@ -475,7 +481,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   target.theta_y = best->theta_y;
   target.score = best->transitions;
   target.seen_now = best->seen_now;
-  target.age = stamp - best->last_seen;
+  target.age = stamp - std::max(best->last_seen, best->last_covered);
   return target;
 }
 

@@ -134,6 +134,7 @@ class LightTracker {
     double max_gap = 0.0;    // [s] longest interval between two observations so far
     float gate = 0.0F;       // [rad] match gate this image (motion prediction)
     double alt_x = 0.0, alt_y = 0.0;  // [rad] predicted direction at the ice range
+    double last_covered = -1e9;       // [s] last image it rode along a larger or rejected blob
     double run_start = 0.0;           // [s] first observation of the current (or last) seen run
     double min_lit = 0.0;             // [s] shortest complete seen run so far (0: none yet)
     int seen_runs = 0;                // seen runs begun (the first one may be cut short)
