@@ -82,6 +82,8 @@ struct Run {
   int spirals = 0;
   long frames = 0;
   double result_sigma = 0.0;  // [m] what the Dock result reports (the state machine's estimate)
+  double old_sum_sq = 0.0;    // [m^2] the former estimate: every ASCEND step, no tilt, no mount
+  long old_n = 0;
 };
 
 endurance_mission::Setpoint toSetpoint(const DockCommand& c) {
@@ -225,7 +227,15 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
       ++run.frames;
     }
     if (step % control_every == 0) {
-      cmd = sm.step(sense());
+      const DockInput in = sense();
+      cmd = sm.step(in);
+      if (sm.state() == DockState::kAscend && in.light_found) {
+        // What the Dock result reported before: the whole rise, range from base_link, no tilt.
+        const double off = (in.depth - params.light_depth) *
+                           std::hypot(std::tan(in.theta_x), std::tan(in.theta_y));
+        run.old_sum_sq += off * off;
+        ++run.old_n;
+      }
       if (sm.state() == DockState::kDone || sm.state() == DockState::kAborted) {
         run.done = sm.state() == DockState::kDone;
         run.message = sm.message();
@@ -319,6 +329,8 @@ int main(int argc, char** argv) {
   double sum_sq = 0.0, max_offset = 0.0, sim_time = 0.0;
   long n = 0, frames = 0;
   double sum_result_sq = 0.0;  // [m^2] the Dock result's lateral_sigma, squared, per ascent
+  double old_sum_sq = 0.0;
+  long old_n = 0;
   int n_result = 0;
   unsigned wall = 0, ice = 0;
   for (int i = 0; i < runs; ++i) {
@@ -331,6 +343,8 @@ int main(int argc, char** argv) {
       sum_result_sq += run.result_sigma * run.result_sigma;
       ++n_result;
     }
+    old_sum_sq += run.old_sum_sq;
+    old_n += run.old_n;
     max_offset = std::max(max_offset, run.max_offset);
     wall += run.wall_contacts;
     ice += run.ice_contacts;
@@ -349,6 +363,8 @@ int main(int argc, char** argv) {
   std::printf("BENCH dock_lateral_sigma_cm %.2f cm\n", n ? 100.0 * std::sqrt(sum_sq / n) : -1.0);
   std::printf("BENCH dock_result_lateral_sigma_cm %.2f cm\n",
               n_result ? 100.0 * std::sqrt(sum_result_sq / n_result) : -1.0);
+  std::printf("BENCH dock_former_lateral_sigma_cm %.2f cm\n",
+              old_n ? 100.0 * std::sqrt(old_sum_sq / old_n) : -1.0);
   std::printf("BENCH dock_max_offset_in_hole_cm %.2f cm\n", 100.0 * max_offset);
   std::printf("BENCH dock_hole_wall_contacts %u count\n", wall);
   std::printf("BENCH dock_ice_contacts %u count\n", ice);

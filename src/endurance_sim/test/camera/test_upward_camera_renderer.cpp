@@ -2,7 +2,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
 #include <stdexcept>
 
 #include "endurance_sim/camera/upward_camera_renderer.h"
@@ -181,4 +187,65 @@ TEST(UpwardCameraRenderer, CameraPoseOfATiltedVehicle) {
   const CameraPose bad = endurance_sim::camera::cameraPoseOfVehicle(
       Eigen::Vector3d(std::nan(""), 0.0, 0.0), q, Eigen::Vector3d::Zero(), mount);
   EXPECT_FALSE(std::isfinite(bad.x));
+}
+
+TEST(UpwardCameraRenderer, SceneFileFieldsAndErrorsNameTheField) {
+  const std::string path = "/tmp/endurance_sim_scene_test_" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << "sun_spots: 3\nglints_per_frame: 2.0\nauto_exposure: true\nrim_occlusion: true\n"
+         "exposure: 0.02\n";
+  }
+  SceneSpec scene;
+  CameraSpec cam;
+  endurance_sim::camera::loadSceneSpec(path, &scene, &cam);
+  EXPECT_EQ(scene.sun_spots, 3);
+  EXPECT_DOUBLE_EQ(scene.glints_per_frame, 2.0);
+  EXPECT_TRUE(scene.auto_exposure);
+  EXPECT_TRUE(scene.rim_occlusion);
+  EXPECT_DOUBLE_EQ(cam.exposure, 0.02);
+  for (const std::string bad : {"glints_per_frame: 99\n", "no_such_field: 1\n",
+                                "auto_exposure: maybe\n"}) {
+    std::ofstream(path) << bad;
+    try {
+      endurance_sim::camera::loadSceneSpec(path, &scene, &cam);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.substr(0, bad.find(':'))), std::string::npos)
+          << e.what();
+    }
+  }
+  std::remove(path.c_str());
+}
+
+TEST(UpwardCameraRenderer, RimHidesPartOfTheLamp) {
+  // With rim occlusion, a lamp whose line of sight grazes the rim is drawn in part: fewer
+  // saturated pixels than the same lamp seen well inside the shaft, but some.
+  CameraSpec cam;
+  cam.read_noise = 0.0;
+  cam.shot_noise = 0.0;
+  int bright[2] = {0, 0};
+  for (const bool at_rim : {false, true}) {
+    SceneSpec scene;
+    scene.sun_spots = 0;
+    scene.reflections = 0;
+    scene.rim_occlusion = true;
+    scene.light_level = 3000.0;
+    UpwardCameraRenderer r(cam, scene);
+    CameraPose pose;
+    pose.depth = 6.5;
+    // The line of sight crosses the ice at (ice - light) / (depth - light) of the offset.
+    const double k = (scene.ice_depth - scene.light_depth) / (pose.depth - scene.light_depth);
+    pose.x = (at_rim ? scene.hole_radius : 0.5) / k;
+    Frame f;
+    r.render(pose, 0.0, &f);
+    ASSERT_GT(f.radius, 0.0);
+    const int half = static_cast<int>(3 * f.radius) + 1;
+    const cv::Rect box(static_cast<int>(f.u) - half, static_cast<int>(f.v) - half, 2 * half,
+                       2 * half);
+    bright[at_rim ? 1 : 0] = cv::countNonZero(f.image(box & cv::Rect(0, 0, 640, 480)) >= 250);
+  }
+  EXPECT_GT(bright[0], 0);
+  EXPECT_GT(bright[1], 0);                // part of it is seen
+  EXPECT_LT(bright[1], 0.8 * bright[0]);  // and part is behind the ice
 }
