@@ -270,6 +270,8 @@ bool CandidateExtractor::extract(const cv::Mat& gray, std::vector<Candidate>* ou
       c.contrast = c.mean - ringMean(gray, c.u, c.v, c.radius + kRingGap);
       ok = c.contrast >= params_.min_contrast;
     }
+    c.oversize = b.area > max_area && !(b.on_edge && params_.reject_edge_blobs) &&
+                 c.roundness >= params_.min_roundness;
     const Angles a = camera_.pixelToAngles(c.u, c.v);
     c.theta_x = a.theta_x;
     c.theta_y = a.theta_y;

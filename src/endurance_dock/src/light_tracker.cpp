@@ -52,6 +52,7 @@ LightTracker::LightTracker(const TrackerParams& params) : params_(params) {
   hist_stamp_.assign(nt * cap, 0.0);
   hist_seen_.assign(nt * cap, 0);
   edges_.reserve(nt * kMaxCandidates);
+  pool_.reserve(kMaxCandidates);
   track_degree_.assign(nt, 0);
   track_match_.assign(nt, -1);
   cand_degree_.assign(kMaxCandidates, 0);
@@ -312,7 +313,19 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   }
   have_stamp_ = true;
   last_stamp_ = stamp;
-  const int nc = std::min(static_cast<int>(candidates.size()), kMaxCandidates);
+  // Candidates, then the oversize rejected blobs: those may continue a track (the lamp growing
+  // beyond max_area up close stays seen), never start one.
+  pool_.assign(candidates.begin(),
+               candidates.begin() + std::min(static_cast<int>(candidates.size()), kMaxCandidates));
+  const int n_real = static_cast<int>(pool_.size());
+  if (rejected != nullptr) {
+    for (const Candidate& c : *rejected) {
+      if (c.oversize && static_cast<int>(pool_.size()) < kMaxCandidates) {
+        pool_.push_back(c);
+      }
+    }
+  }
+  const int nc = static_cast<int>(pool_.size());
   const int nt = params_.max_tracks;
 
   // Complete bipartite graph, culled on angular distance and size disparity.
@@ -329,7 +342,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       continue;
     }
     for (int ci = 0; ci < nc; ++ci) {
-      const Candidate& c = candidates[ci];
+      const Candidate& c = pool_[ci];
       double dx = c.theta_x - t.theta_x;
       double dy = c.theta_y - t.theta_y;
       if (moving) {
@@ -380,7 +393,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     const int ci = track_match_[ti];
     t.seen_now = ci >= 0;
     if (t.seen_now) {
-      const Candidate& c = candidates[ci];
+      const Candidate& c = pool_[ci];
       t.u = c.u;
       t.v = c.v;
       t.radius = c.radius;
@@ -401,13 +414,13 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       }
       t.last_seen = stamp;
     }
-    const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
+    const int cover = t.seen_now ? -1 : covered(ti, pool_, nc);
     const int obscure =
         t.seen_now || cover >= 0 || rejected == nullptr ? -1 : obscured(ti, *rejected);
     if (cover >= 0 || obscure >= 0) {
       // Hidden inside a larger light, or on a blob that failed a gate: ride along with it and
       // record nothing.
-      const Candidate& c = cover >= 0 ? candidates[cover] : (*rejected)[obscure];
+      const Candidate& c = cover >= 0 ? pool_[cover] : (*rejected)[obscure];
       t.last_covered = stamp;  // something bright is there: an observation for its age
       t.u = c.u;
       t.v = c.v;
@@ -422,7 +435,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     }
   }
   // Orphan candidates start tracks; the birth is an unseen -> seen transition.
-  for (int ci = 0; ci < nc; ++ci) {
+  for (int ci = 0; ci < n_real; ++ci) {
     if (cand_match_[ci] >= 0) {
       continue;
     }
@@ -431,7 +444,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       break;
     }
     Track& t = tracks_[ti];
-    const Candidate& c = candidates[ci];
+    const Candidate& c = pool_[ci];
     t.u = c.u;
     t.v = c.v;
     t.radius = c.radius;

@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -114,6 +115,8 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
            const endurance_sim::VehicleModel& sim_model,
            const endurance_mission::VehicleModel& ctl_model) {
   std::mt19937 rng(seed * 7919u + static_cast<unsigned>(index));
+  const char* trace_env = std::getenv("ENDURANCE_DOCK_TRACE_RUN");
+  const bool trace = trace_env != nullptr && std::atoi(trace_env) == index;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
 
@@ -229,6 +232,13 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
     if (step % control_every == 0) {
       const DockInput in = sense();
       cmd = sm.step(in);
+      if (trace && step % (control_every * 20) == 0) {  // every 2 s of sim time
+        const Eigen::Vector3d& p = sim.state().position;
+        std::fprintf(stderr, "  [%d] t %.0f %s depth %.2f off %.2f m: light %d (%.3f %.3f) score %d age %.2f id %u, %zu candidates\n",
+                     index, sim.time(), endurance_dock::toString(sm.state()), -p.z(),
+                     (p.head<2>() - hole).norm(), in.light_found ? 1 : 0, in.theta_x, in.theta_y,
+                     target.score, target.age, target.track_id, candidates.size());
+      }
       if (sm.state() == DockState::kAscend && in.light_found) {
         // What the Dock result reported before: the whole rise, range from base_link, no tilt.
         const double off = (in.depth - params.light_depth) *

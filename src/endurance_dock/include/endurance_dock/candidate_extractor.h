@@ -21,6 +21,9 @@ struct Candidate {
   float edge_distance = 1e9F;  // [px] from the circle to the nearest image edge
   double theta_x = 0.0;        // [rad] direction of (u, v), see Angles
   double theta_y = 0.0;        // [rad]
+  /// Rejected only for its area (round, inside the image): a lamp blooming up close as much as
+  /// sunlit ice. The tracker lets such a blob continue an existing track, never start one.
+  bool oversize = false;
 };
 
 struct ExtractorParams {

@@ -165,6 +165,7 @@ class LightTracker {
   std::vector<Track> tracks_;
   std::vector<double> hist_stamp_;  // [max_tracks * capacity]
   std::vector<uint8_t> hist_seen_;
+  std::vector<Candidate> pool_;  // the candidates, then oversize rejected blobs
   std::vector<Edge> edges_;
   std::vector<int> track_degree_;
   std::vector<int> cand_degree_;
