@@ -5,8 +5,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}_camera
-  src/camera/upward_camera_renderer.cpp
   src/camera/scene_config.cpp
+  src/camera/upward_camera_renderer.cpp
 )
 target_link_libraries(${PROJECT_NAME}_camera ${OpenCV_LIBRARIES} ${YAML_CPP_LIBRARIES})
 

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       ("help,h", "this help")                                                          //
       ("bag", po::value(&o.bag)->value_name("FILE"), "the bag of the ascent")          //
       ("image-topic", po::value(&o.image_topic)->value_name("T"), "its image topic")   //
-      ("labels", po::value(&o.labels)->value_name("CSV"), "hand labels `stamp,u,v`")   //
+      ("labels", po::value(&o.labels)->value_name("CSV"), "labels `stamp,u,v[,lit]`")   //
       ("per-frame", po::value(&o.per_frame)->value_name("OUT.csv"), "per-frame rows")  //
       ("camera-info-topic", po::value(&o.camera_info_topic)->value_name("T"),
        "camera_info topic (default: next to the image topic)")  //
