@@ -125,6 +125,11 @@ void LightTracker::expire(int ti, double now) {
   if (t.seen_in_window <= 0) {
     t.active = false;
   }
+  // A track seen in one image only (a glint) is forgotten once it is stale: a second glint
+  // landing on it later would otherwise make it "blink".
+  if (t.seen_frames <= 1 && now - std::max(t.last_seen, t.last_covered) > params_.max_age) {
+    t.active = false;
+  }
 }
 
 int LightTracker::covered(int ti, const std::vector<Candidate>& candidates, int nc) const {
@@ -400,6 +405,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       t.edge_distance = c.edge_distance;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
+      ++t.seen_frames;
       const double gap = stamp - t.last_seen;
       t.max_gap = std::max(t.max_gap, gap);
       if (gap > 1.5 * frame_period_ + kStampEpsilon) {
@@ -454,6 +460,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     t.last_seen = stamp;
     t.run_start = stamp;
     t.seen_runs = 1;
+    t.seen_frames = 1;
     t.seen_now = true;
     push(ti, stamp - kBirthOffset, 2);
     push(ti, stamp, 1);

@@ -179,10 +179,17 @@ TEST(LightTracker, LongestEdgesGoFirstButNeverOrphanBothEnds) {
 TEST(LightTracker, ExpiresTracksAndResetsOnTimeGoingBack) {
   LightTracker tracker;
   tracker.update({cand(0.0, 0.0, 5)}, 10.0);
+  tracker.update({cand(0.0, 0.0, 5)}, 10.1);
   EXPECT_EQ(tracker.numTracks(), 1);
   tracker.update({}, 13.0);
   EXPECT_EQ(tracker.numTracks(), 1);
   tracker.update({}, 14.5);  // unseen for longer than the 4 s span
+  EXPECT_EQ(tracker.numTracks(), 0);
+  // A track seen in one image only (a glint) is forgotten once stale (max_age).
+  tracker.update({cand(0.1, 0.0, 5)}, 14.6);
+  tracker.update({}, 15.0);
+  EXPECT_EQ(tracker.numTracks(), 1);
+  tracker.update({}, 15.7);
   EXPECT_EQ(tracker.numTracks(), 0);
   tracker.update({cand(0.0, 0.0, 5)}, 15.0);
   tracker.update({cand(0.0, 0.0, 5)}, 1.0);  // replay restarted

@@ -138,6 +138,7 @@ class LightTracker {
     double run_start = 0.0;           // [s] first observation of the current (or last) seen run
     double min_lit = 0.0;             // [s] shortest complete seen run so far (0: none yet)
     int seen_runs = 0;                // seen runs begun (the first one may be cut short)
+    int seen_frames = 0;              // images it was matched in, birth included
     bool seen_now = false;
     // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
     int head = 0;  // index of the oldest entry
