@@ -31,6 +31,12 @@ std::string TrackerParams::validate() const {
     os << "edge_margin = " << edge_margin << " px is outside [0, 1000]";
   } else if (max_tracks < 1 || max_tracks > 1024) {
     os << "max_tracks = " << max_tracks << " is outside [1, 1024]";
+  } else if (!(max_age >= 0.05) || !(max_age <= 10.0)) {
+    os << "max_age = " << max_age << " s is outside [0.05, 10]";
+  } else if (!(motion_gate > 0.0) || !(motion_gate <= M_PI)) {
+    os << "motion_gate = " << motion_gate << " rad is outside (0, pi]";
+  } else if (!(motion_gate_fraction >= 0.0) || !(motion_gate_fraction <= 5.0)) {
+    os << "motion_gate_fraction = " << motion_gate_fraction << " is outside [0, 5]";
   }
   return os.str();
 }
@@ -46,6 +52,7 @@ LightTracker::LightTracker(const TrackerParams& params) : params_(params) {
   hist_stamp_.assign(nt * cap, 0.0);
   hist_seen_.assign(nt * cap, 0);
   edges_.reserve(nt * kMaxCandidates);
+  pool_.reserve(kMaxCandidates);
   track_degree_.assign(nt, 0);
   track_match_.assign(nt, -1);
   cand_degree_.assign(kMaxCandidates, 0);
@@ -118,6 +125,11 @@ void LightTracker::expire(int ti, double now) {
   if (t.seen_in_window <= 0) {
     t.active = false;
   }
+  // A track seen in one image only (a glint) is forgotten once it is stale: a second glint
+  // landing on it later would otherwise make it "blink".
+  if (t.seen_frames <= 1 && now - std::max(t.last_seen, t.last_covered) > params_.max_age) {
+    t.active = false;
+  }
 }
 
 int LightTracker::covered(int ti, const std::vector<Candidate>& candidates, int nc) const {
@@ -152,6 +164,29 @@ int LightTracker::obscured(int ti, const std::vector<Candidate>& rejected) const
     }
   }
   return -1;
+}
+
+bool LightTracker::fresh(const Track& t, double stamp) const {
+  if (t.seen_now) {
+    return true;
+  }
+  if (t.last_covered >= stamp - kStampEpsilon) {
+    // Riding along a larger or rejected blob in this image (the lamp blooming up close, or
+    // inside a glint): observed, though not as a candidate.
+    return t.edge_distance >= params_.edge_margin;
+  }
+  const double age = stamp - std::max(t.last_seen, t.last_covered);
+  if (age > params_.max_age + kStampEpsilon) {
+    return false;
+  }
+  if (t.max_gap > 0.0 && age > t.max_gap + 0.5 * frame_period_ + kStampEpsilon) {
+    return false;  // unobserved longer than any blink gap of this light so far
+  }
+  const double lit = t.last_seen - t.run_start + frame_period_;
+  if (t.min_lit > 0.0 && lit < t.min_lit - 1.5 * frame_period_ - kStampEpsilon) {
+    return false;  // gone before its lit phase was over: hidden, not dark
+  }
+  return t.edge_distance >= params_.edge_margin;  // near the edge: it may have left the view
 }
 
 int LightTracker::score(int ti) const {
@@ -215,8 +250,56 @@ int LightTracker::allocateTrack(double stamp) {
   return slot;
 }
 
+namespace {
+// One image interval of the point-feature flow at range z (sub-stepped: at 6 Hz up close the
+// flow is far from linear over a frame). x, y: normalised image coordinates.
+void flow(const CameraMotion& m, double z, double dt, double* x, double* y) {
+  constexpr int kSteps = 4;
+  const double h = dt / kSteps;
+  for (int k = 0; k < kSteps; ++k) {
+    const double iz = 1.0 / std::max(0.05, z);
+    const double a = *x, b = *y;
+    const double dx = (-m.vx + a * m.vz) * iz + a * b * m.wx - (1.0 + a * a) * m.wy + b * m.wz;
+    const double dy = (-m.vy + b * m.vz) * iz + (1.0 + b * b) * m.wx - a * b * m.wy - a * m.wz;
+    *x += h * dx;
+    *y += h * dy;
+    z -= h * m.vz;
+  }
+}
+}  // namespace
+
+void LightTracker::predict(const CameraMotion& m, double dt) {
+  for (Track& t : tracks_) {
+    if (!t.active) {
+      continue;
+    }
+    const double x0 = std::tan(t.theta_x), y0 = std::tan(t.theta_y);
+    double x = x0, y = y0;
+    flow(m, m.range, dt, &x, &y);
+    double xi = x, yi = y;
+    if (m.ice_range > 0.0 && m.ice_range < m.range) {
+      xi = x0;
+      yi = y0;
+      flow(m, m.ice_range, dt, &xi, &yi);
+    }
+    t.theta_x = std::atan(x);
+    t.theta_y = std::atan(y);
+    t.alt_x = std::atan(xi);
+    t.alt_y = std::atan(yi);
+    t.u = static_cast<float>(camera_.fx * x + camera_.cx);
+    t.v = static_cast<float>(camera_.fy * y + camera_.cy);
+    const double moved = std::max(std::hypot(t.theta_x - std::atan(x0), t.theta_y - std::atan(y0)),
+                                  std::hypot(t.alt_x - std::atan(x0), t.alt_y - std::atan(y0)));
+    t.gate = static_cast<float>(params_.motion_gate + params_.motion_gate_fraction * moved);
+    // The edge distance of the prediction: a track predicted out of the image has left it.
+    t.edge_distance = std::min(std::min(t.u, static_cast<float>(camera_.width - 1) - t.u),
+                               std::min(t.v, static_cast<float>(camera_.height - 1) - t.v)) -
+                      t.radius;
+  }
+}
+
 Target LightTracker::update(const std::vector<Candidate>& candidates, double stamp,
-                            const std::vector<Candidate>* rejected) {
+                            const std::vector<Candidate>* rejected, const CameraMotion* motion) {
   if (!std::isfinite(stamp) || (have_stamp_ && stamp < last_stamp_)) {
     reset();
     if (!std::isfinite(stamp)) {
@@ -227,9 +310,27 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     const double dt = stamp - last_stamp_;
     frame_period_ = frame_period_ > 0.0 ? 0.9 * frame_period_ + 0.1 * dt : dt;
   }
+  const bool moving = motion != nullptr && motion->valid && std::isfinite(motion->range) &&
+                      motion->range > 0.0 && std::isfinite(motion->vx + motion->vy + motion->vz +
+                                                           motion->wx + motion->wy + motion->wz);
+  if (moving && have_stamp_ && stamp > last_stamp_) {
+    predict(*motion, stamp - last_stamp_);
+  }
   have_stamp_ = true;
   last_stamp_ = stamp;
-  const int nc = std::min(static_cast<int>(candidates.size()), kMaxCandidates);
+  // Candidates, then the oversize rejected blobs: those may continue a track (the lamp growing
+  // beyond max_area up close stays seen), never start one.
+  pool_.assign(candidates.begin(),
+               candidates.begin() + std::min(static_cast<int>(candidates.size()), kMaxCandidates));
+  const int n_real = static_cast<int>(pool_.size());
+  if (rejected != nullptr) {
+    for (const Candidate& c : *rejected) {
+      if (c.oversize && static_cast<int>(pool_.size()) < kMaxCandidates) {
+        pool_.push_back(c);
+      }
+    }
+  }
+  const int nc = static_cast<int>(pool_.size());
   const int nt = params_.max_tracks;
 
   // Complete bipartite graph, culled on angular distance and size disparity.
@@ -246,11 +347,22 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       continue;
     }
     for (int ci = 0; ci < nc; ++ci) {
-      const Candidate& c = candidates[ci];
-      const double dx = c.theta_x - t.theta_x;
-      const double dy = c.theta_y - t.theta_y;
+      const Candidate& c = pool_[ci];
+      double dx = c.theta_x - t.theta_x;
+      double dy = c.theta_y - t.theta_y;
+      if (moving) {
+        // Distance to the segment between the predictions at the lamp's and the ice's range.
+        const double sx = t.alt_x - t.theta_x, sy = t.alt_y - t.theta_y;
+        const double len2 = sx * sx + sy * sy;
+        if (len2 > 1e-12) {
+          const double k = std::clamp((dx * sx + dy * sy) / len2, 0.0, 1.0);
+          dx -= k * sx;
+          dy -= k * sy;
+        }
+      }
       const double d2 = dx * dx + dy * dy;
-      if (d2 > gate2) {
+      const double g2 = moving ? static_cast<double>(t.gate) * t.gate : gate2;
+      if (d2 > g2) {
         continue;
       }
       const float ra = t.radius + 0.5F;
@@ -286,22 +398,36 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     const int ci = track_match_[ti];
     t.seen_now = ci >= 0;
     if (t.seen_now) {
-      const Candidate& c = candidates[ci];
+      const Candidate& c = pool_[ci];
       t.u = c.u;
       t.v = c.v;
       t.radius = c.radius;
       t.edge_distance = c.edge_distance;
       t.theta_x = c.theta_x;
       t.theta_y = c.theta_y;
+      ++t.seen_frames;
+      const double gap = stamp - t.last_seen;
+      t.max_gap = std::max(t.max_gap, gap);
+      if (gap > 1.5 * frame_period_ + kStampEpsilon) {
+        // A new seen run after a dark one: the previous run is complete (the first one after
+        // birth may have begun mid-phase, so it does not count).
+        const double lit = t.last_seen - t.run_start + frame_period_;
+        if (t.seen_runs >= 2 && (t.min_lit <= 0.0 || lit < t.min_lit)) {
+          t.min_lit = lit;
+        }
+        t.run_start = stamp;
+        ++t.seen_runs;
+      }
       t.last_seen = stamp;
     }
-    const int cover = t.seen_now ? -1 : covered(ti, candidates, nc);
+    const int cover = t.seen_now ? -1 : covered(ti, pool_, nc);
     const int obscure =
         t.seen_now || cover >= 0 || rejected == nullptr ? -1 : obscured(ti, *rejected);
     if (cover >= 0 || obscure >= 0) {
       // Hidden inside a larger light, or on a blob that failed a gate: ride along with it and
       // record nothing.
-      const Candidate& c = cover >= 0 ? candidates[cover] : (*rejected)[obscure];
+      const Candidate& c = cover >= 0 ? pool_[cover] : (*rejected)[obscure];
+      t.last_covered = stamp;  // something bright is there: an observation for its age
       t.u = c.u;
       t.v = c.v;
       t.theta_x = c.theta_x;
@@ -315,7 +441,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     }
   }
   // Orphan candidates start tracks; the birth is an unseen -> seen transition.
-  for (int ci = 0; ci < nc; ++ci) {
+  for (int ci = 0; ci < n_real; ++ci) {
     if (cand_match_[ci] >= 0) {
       continue;
     }
@@ -324,7 +450,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
       break;
     }
     Track& t = tracks_[ti];
-    const Candidate& c = candidates[ci];
+    const Candidate& c = pool_[ci];
     t.u = c.u;
     t.v = c.v;
     t.radius = c.radius;
@@ -332,6 +458,9 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
     t.theta_x = c.theta_x;
     t.theta_y = c.theta_y;
     t.last_seen = stamp;
+    t.run_start = stamp;
+    t.seen_runs = 1;
+    t.seen_frames = 1;
     t.seen_now = true;
     push(ti, stamp - kBirthOffset, 2);
     push(ti, stamp, 1);
@@ -343,7 +472,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   const Track* best = nullptr;
   const Track* current = nullptr;
   for (const Track& t : tracks_) {
-    if (!t.active || t.transitions < params_.score_threshold) {
+    if (!t.active || t.transitions < params_.score_threshold || !fresh(t, stamp)) {
       continue;
     }
     if (best == nullptr || t.transitions > best->transitions ||
@@ -372,6 +501,7 @@ Target LightTracker::update(const std::vector<Candidate>& candidates, double sta
   target.theta_y = best->theta_y;
   target.score = best->transitions;
   target.seen_now = best->seen_now;
+  target.age = stamp - std::max(best->last_seen, best->last_covered);
   return target;
 }
 

@@ -179,10 +179,17 @@ TEST(LightTracker, LongestEdgesGoFirstButNeverOrphanBothEnds) {
 TEST(LightTracker, ExpiresTracksAndResetsOnTimeGoingBack) {
   LightTracker tracker;
   tracker.update({cand(0.0, 0.0, 5)}, 10.0);
+  tracker.update({cand(0.0, 0.0, 5)}, 10.1);
   EXPECT_EQ(tracker.numTracks(), 1);
   tracker.update({}, 13.0);
   EXPECT_EQ(tracker.numTracks(), 1);
   tracker.update({}, 14.5);  // unseen for longer than the 4 s span
+  EXPECT_EQ(tracker.numTracks(), 0);
+  // A track seen in one image only (a glint) is forgotten once stale (max_age).
+  tracker.update({cand(0.1, 0.0, 5)}, 14.6);
+  tracker.update({}, 15.0);
+  EXPECT_EQ(tracker.numTracks(), 1);
+  tracker.update({}, 15.7);
   EXPECT_EQ(tracker.numTracks(), 0);
   tracker.update({cand(0.0, 0.0, 5)}, 15.0);
   tracker.update({cand(0.0, 0.0, 5)}, 1.0);  // replay restarted
@@ -305,4 +312,156 @@ TEST(LightTracker, AGrowingPatchCrossingAGateIsNotABlink) {
     found_lamp = lamp.update(cs, i / 6.0, &rejected).found || found_lamp;
   }
   EXPECT_TRUE(found_lamp);
+}
+
+TEST(LightTracker, TargetCarriesTheAgeOfItsLastObservation) {
+  // 1 Hz blink at 6 Hz: lit frames are answered with age 0, dark frames with the time since the
+  // last lit frame, which never exceeds the longest gap seen (+ half a frame).
+  LightTracker tracker;
+  int answered_dark = 0;
+  for (int i = 0; i < 48; ++i) {
+    const double stamp = i / 6.0;
+    const bool lit = std::fmod(stamp + 0.05, 1.0) < 0.5;
+    std::vector<Candidate> cs;
+    if (lit) {
+      cs.push_back(cand(0.0, 0.0, 5));
+    }
+    const Target t = tracker.update(cs, stamp);
+    if (!t.found) {
+      continue;
+    }
+    if (lit) {
+      EXPECT_EQ(t.age, 0.0) << "frame " << i;
+    } else {
+      ++answered_dark;
+      EXPECT_GT(t.age, 0.0) << "frame " << i;
+      EXPECT_LE(t.age, 0.5 + 1.0 / 6.0 + 1e-6) << "frame " << i;  // one dark phase at most
+    }
+  }
+  EXPECT_GT(answered_dark, 0);  // the light is reported through its dark phases
+}
+
+TEST(LightTracker, ALightThatVanishesIsNotReportedOnceStale) {
+  // The lamp blinks at 0.8 Hz in mid-image for 5 s, then is gone (hidden by the rim): the tracker
+  // may answer for at most one dark phase (+ half a frame), never beyond max_age, and never with
+  // the lamp's old position afterwards.
+  for (const double rate : {6.0, 30.0}) {
+    LightTracker tracker;
+    double last_answer = -1.0;
+    bool found_before = false;
+    const double gone_at = 5.0;
+    for (int i = 0; i < static_cast<int>(9.0 * rate); ++i) {
+      const double stamp = i / rate;
+      std::vector<Candidate> cs = {cand(0.25, -0.2, 4)};  // a steady distractor stays
+      const bool lit = std::fmod(stamp * 0.8, 1.0) < 0.5;
+      if (lit && stamp < gone_at) {
+        cs.push_back(cand(0.0, 0.02, 5));
+      }
+      const Target t = tracker.update(cs, stamp);
+      if (t.found) {
+        EXPECT_LE(t.age, tracker.params().max_age + 1e-9);
+        if (stamp < gone_at) {
+          found_before = true;
+        } else {
+          last_answer = stamp;
+        }
+      }
+    }
+    SCOPED_TRACE(::testing::Message() << "rate " << rate);
+    EXPECT_TRUE(found_before);
+    // The last lit frame before 5 s is at or before 5 s; the longest dark gap is 0.625 s.
+    EXPECT_LT(last_answer, gone_at + 0.625 + 1.0 / rate + 1e-6);
+  }
+}
+
+TEST(LightTracker, ALightLeavingAtTheEdgeIsNotReportedWhenUnseen) {
+  // Blinking well inside the image, last seen within edge_margin of the edge, then gone: an
+  // unmatched track last seen that close to the edge may have left the view: not reported.
+  // The same light last seen well inside, at the end of a whole lit phase, is reported through
+  // the dark frame that follows.
+  for (const float last_edge : {4.0F, 40.0F}) {
+    LightTracker tracker;
+    bool found = false;
+    for (int i = 0; i <= 32; ++i) {  // frames 30-32 (5.0-5.33 s): a whole lit phase
+      const double stamp = i / 6.0;
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp, 1.0) < 0.5) {
+        Candidate c = cand(0.3, 0.0, 4);
+        c.edge_distance = i == 32 ? last_edge : 40.0F;
+        cs.push_back(c);
+      }
+      found = tracker.update(cs, stamp).found || found;
+    }
+    EXPECT_TRUE(found);
+    const Target after = tracker.update({}, 33.0 / 6.0);  // dark, as the blink says
+    EXPECT_EQ(after.found, last_edge > tracker.params().edge_margin) << "edge " << last_edge;
+  }
+  TrackerParams p;
+  p.max_age = 0.0;
+  EXPECT_NE(p.validate().find("max_age"), std::string::npos);
+}
+
+TEST(LightTracker, MotionPredictionKeepsAFastMovingLampsTrack) {
+  // The camera yaws at 2.5 rad/s 1.5 m below the lamp, the lamp 0.45 (normalised) off the axis:
+  // at 6 Hz its image swings 0.19 rad a frame about the axis, beyond the 10 deg gate. With the
+  // camera's motion its track keeps its identity and locks within 2 s of the lamp coming into
+  // view; without it every lit frame starts a new track, and nothing scores until the lamp
+  // comes round to an old track again (one turn, 2.5 s).
+  endurance_dock::CameraMotion m;
+  m.valid = true;
+  m.wz = 2.5;
+  m.range = 1.5;
+  const double dt = 1.0 / 6.0;
+  for (const bool with_motion : {true, false}) {
+    LightTracker tracker;
+    double first_found = -1.0;
+    uint32_t id = 0;
+    bool id_changed = false;
+    for (int i = 0; i < 36; ++i) {
+      const double stamp = i * dt;
+      const double a = m.wz * stamp;  // image rotation: dx/dt = y wz, dy/dt = -x wz
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp, 1.0) < 0.5) {
+        cs.push_back(cand(std::atan(0.45 * std::cos(a)), std::atan(-0.45 * std::sin(a)), 5));
+      }
+      const Target t = tracker.update(cs, stamp, nullptr, with_motion ? &m : nullptr);
+      if (t.found) {
+        if (first_found < 0.0) {
+          first_found = stamp;
+        }
+        id_changed = id_changed || (id != 0 && t.track_id != id);
+        id = t.track_id;
+      }
+    }
+    SCOPED_TRACE(with_motion ? "with motion" : "without motion");
+    if (with_motion) {
+      EXPECT_GE(first_found, 0.0);
+      EXPECT_LE(first_found, 2.0);
+      EXPECT_FALSE(id_changed);
+    } else {
+      EXPECT_TRUE(first_found < 0.0 || first_found > 2.0) << first_found;
+    }
+  }
+  TrackerParams p;
+  p.motion_gate = 0.0;
+  EXPECT_NE(p.validate().find("motion_gate"), std::string::npos);
+}
+
+TEST(LightTracker, ALightGoneBeforeItsLitPhaseEndsIsHiddenNotDark) {
+  // 1 Hz at 30 Hz, lit phases of 0.5 s. The lamp is hidden by the rim 0.1 s into a lit phase:
+  // it is not reported (a blink would have kept it lit for 0.4 s more). The same lamp going dark
+  // at the end of its lit phase is reported through the dark phase.
+  for (const double hidden_at : {6.1, 6.5}) {
+    LightTracker tracker;
+    Target t;
+    for (int i = 0; i < 6 * 30 + 18; ++i) {  // to 6.57 s: dark for either
+      const double stamp = i / 30.0;
+      std::vector<Candidate> cs;
+      if (std::fmod(stamp + 1e-9, 1.0) < 0.5 && stamp < hidden_at - 1e-9) {
+        cs.push_back(cand(0.0, 0.05, 5));
+      }
+      t = tracker.update(cs, stamp);
+    }
+    EXPECT_EQ(t.found, hidden_at > 6.3) << "hidden at " << hidden_at;
+  }
 }

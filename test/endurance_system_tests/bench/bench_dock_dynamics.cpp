@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -81,6 +82,9 @@ struct Run {
   long n = 0;
   int spirals = 0;
   long frames = 0;
+  double result_sigma = 0.0;  // [m] what the Dock result reports (the state machine's estimate)
+  double old_sum_sq = 0.0;    // [m^2] the former estimate: every ASCEND step, no tilt, no mount
+  long old_n = 0;
 };
 
 endurance_mission::Setpoint toSetpoint(const DockCommand& c) {
@@ -106,10 +110,13 @@ endurance_mission::Setpoint toSetpoint(const DockCommand& c) {
 }
 
 Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
+           const std::string& scene_file,
            const std::shared_ptr<const endurance_sim::LakeWorld>& world,
            const endurance_sim::VehicleModel& sim_model,
            const endurance_mission::VehicleModel& ctl_model) {
   std::mt19937 rng(seed * 7919u + static_cast<unsigned>(index));
+  const char* trace_env = std::getenv("ENDURANCE_DOCK_TRACE_RUN");
+  const bool trace = trace_env != nullptr && std::atoi(trace_env) == index;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
 
@@ -151,6 +158,9 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   scene.blink_hz = 0.8 + 1.2 * unit(rng);
   scene.blink_phase = unit(rng);
   scene.seed = seed * 1000u + static_cast<unsigned>(index);
+  if (!scene_file.empty()) {
+    cam::loadSceneSpec(scene_file, &scene, &cs);  // checked once in main
+  }
   cam::UpwardCameraRenderer renderer(cs, scene);
   endurance_dock::CameraIntrinsics k;
   k.width = cs.width;
@@ -162,6 +172,7 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   const endurance_dock::ExtractorParams extractor_params;
   endurance_dock::CandidateExtractor extractor(extractor_params, endurance_dock::CameraModel(k));
   endurance_dock::LightTracker tracker;
+  tracker.setCamera(k);
   std::vector<endurance_dock::Candidate> candidates;
   cam::Frame frame;
 
@@ -183,7 +194,10 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
     in.position = s.position.head<2>();
     in.depth = -s.position.z();
     in.yaw = std::atan2(rot(1, 0), rot(0, 0));
+    in.pitch = std::asin(std::clamp(-rot(2, 0), -1.0, 1.0));
+    in.roll = std::atan2(rot(2, 1), rot(2, 2));
     in.light_found = target.found && sim.time() - target_time <= kLightTimeout;
+    in.light_age = target.age + (sim.time() - target_time);
     in.theta_x = in.light_found ? target.theta_x : 0.0;
     in.theta_y = in.light_found ? target.theta_y : 0.0;
     return in;
@@ -200,12 +214,38 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
           s.position, s.orientation, s.linear_velocity, Eigen::Vector3d(0.0, 0.0, kCameraMount));
       renderer.render(pose, sim.time(), &frame);
       extractor.extract(frame.image, &candidates);
-      target = tracker.update(candidates, sim.time(), &extractor.rejected());
+      // The camera's motion as imu/data and nav/odom give it, in the optical frame (x = base
+      // +y, y = base -x, z = base +z). The renderer draws the view without roll and pitch, so
+      // only the yaw rate is passed of the angular rates.
+      endurance_dock::CameraMotion motion;
+      motion.valid = true;
+      motion.vx = s.linear_velocity.y();
+      motion.vy = -s.linear_velocity.x();
+      motion.vz = s.linear_velocity.z();
+      motion.wz = s.angular_velocity.z();
+      motion.range = pose.depth - scene.light_depth;
+      motion.ice_range = std::max(0.0, pose.depth - draft);
+      target = tracker.update(candidates, sim.time(), &extractor.rejected(), &motion);
       target_time = sim.time();
       ++run.frames;
     }
     if (step % control_every == 0) {
-      cmd = sm.step(sense());
+      const DockInput in = sense();
+      cmd = sm.step(in);
+      if (trace && step % (control_every * 20) == 0) {  // every 2 s of sim time
+        const Eigen::Vector3d& p = sim.state().position;
+        std::fprintf(stderr, "  [%d] t %.0f %s depth %.2f off %.2f m: light %d (%.3f %.3f) score %d age %.2f id %u, %zu candidates\n",
+                     index, sim.time(), endurance_dock::toString(sm.state()), -p.z(),
+                     (p.head<2>() - hole).norm(), in.light_found ? 1 : 0, in.theta_x, in.theta_y,
+                     target.score, target.age, target.track_id, candidates.size());
+      }
+      if (sm.state() == DockState::kAscend && in.light_found) {
+        // What the Dock result reported before: the whole rise, range from base_link, no tilt.
+        const double off = (in.depth - params.light_depth) *
+                           std::hypot(std::tan(in.theta_x), std::tan(in.theta_y));
+        run.old_sum_sq += off * off;
+        ++run.old_n;
+      }
       if (sm.state() == DockState::kDone || sm.state() == DockState::kAborted) {
         run.done = sm.state() == DockState::kDone;
         run.message = sm.message();
@@ -232,6 +272,7 @@ Run ascent(int index, unsigned seed, double rate, const std::string& config_dir,
   }
   run.time = sim.time();
   run.spirals = sm.spiralsFlown();
+  run.result_sigma = sm.lateralSigma();
   run.wall_contacts = sim.contacts().events(endurance_sim::Surface::kHoleWall);
   run.ice_contacts = sim.contacts().events(endurance_sim::Surface::kIce);
   run.top_z = sim.state().position.z() + half_height;
@@ -246,12 +287,15 @@ int main(int argc, char** argv) {
   int runs = 50;
   long seed_arg = 1;  // signed: "-1" is refused, not wrapped
   double rate = 6.0;  // [Hz] camera; 0 = 6 and 30 Hz alternately
+  std::string scene_file = std::string(LAKE_CONFIG_DIR) + "/sim_camera_hard.yaml";
   po::options_description options("usage: bench_dock_dynamics [options]");
   options.add_options()                                                     //
       ("runs", po::value(&runs)->value_name("N"), "ascents, [1, 10000]")    //
       ("seed", po::value(&seed_arg)->value_name("S"), "random seed, >= 0")  //
       ("rate", po::value(&rate)->value_name("HZ"),
-       "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)");
+       "camera rate [Hz], [0, 100] (0 = 6 and 30 Hz alternately)")  //
+      ("scene", po::value(&scene_file)->value_name("FILE"),
+       "camera scene YAML (default config/sim_camera_hard.yaml; \"\" = the renderer's defaults)");
   po::variables_map vm;
   const std::string error = endurance_common::parseCommandLine(argc, argv, options, &vm);
   if (!error.empty()) {
@@ -278,17 +322,39 @@ int main(int argc, char** argv) {
     std::cerr << "bench_dock_dynamics: " << e.what() << "\n";
     return 1;
   }
+  if (!scene_file.empty()) {
+    try {
+      cam::SceneSpec scene;
+      cam::CameraSpec cs;
+      cam::loadSceneSpec(scene_file, &scene, &cs);
+    } catch (const std::exception& e) {
+      std::cerr << "bench_dock_dynamics: --scene " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::fprintf(stderr, "bench_dock_dynamics: camera scene %s\n",
+               scene_file.empty() ? "(renderer defaults)" : scene_file.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   int success = 0;
   double sum_sq = 0.0, max_offset = 0.0, sim_time = 0.0;
   long n = 0, frames = 0;
+  double sum_result_sq = 0.0;  // [m^2] the Dock result's lateral_sigma, squared, per ascent
+  double old_sum_sq = 0.0;
+  long old_n = 0;
+  int n_result = 0;
   unsigned wall = 0, ice = 0;
   for (int i = 0; i < runs; ++i) {
     const double r = rate > 0.0 ? rate : (i % 2 == 0 ? 6.0 : 30.0);
-    const Run run = ascent(i, seed, r, config_dir, world, sim_model, ctl_model);
+    const Run run = ascent(i, seed, r, config_dir, scene_file, world, sim_model, ctl_model);
     success += run.success ? 1 : 0;
     sum_sq += run.sum_sq;
     n += run.n;
+    if (run.done) {
+      sum_result_sq += run.result_sigma * run.result_sigma;
+      ++n_result;
+    }
+    old_sum_sq += run.old_sum_sq;
+    old_n += run.old_n;
     max_offset = std::max(max_offset, run.max_offset);
     wall += run.wall_contacts;
     ice += run.ice_contacts;
@@ -305,6 +371,10 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("BENCH dock_success_pct %.1f %%\n", 100.0 * success / runs);
   std::printf("BENCH dock_lateral_sigma_cm %.2f cm\n", n ? 100.0 * std::sqrt(sum_sq / n) : -1.0);
+  std::printf("BENCH dock_result_lateral_sigma_cm %.2f cm\n",
+              n_result ? 100.0 * std::sqrt(sum_result_sq / n_result) : -1.0);
+  std::printf("BENCH dock_former_lateral_sigma_cm %.2f cm\n",
+              old_n ? 100.0 * std::sqrt(old_sum_sq / old_n) : -1.0);
   std::printf("BENCH dock_max_offset_in_hole_cm %.2f cm\n", 100.0 * max_offset);
   std::printf("BENCH dock_hole_wall_contacts %u count\n", wall);
   std::printf("BENCH dock_ice_contacts %u count\n", ice);

@@ -4,9 +4,26 @@
 #include <string>
 #include <vector>
 
+#include "endurance_dock/camera_model.h"
 #include "endurance_dock/candidate_extractor.h"
 
 namespace endurance_dock {
+
+/// The camera's motion at an image, from the vehicle's angular rates (imu/data) and velocity
+/// (nav/odom), in the camera's optical frame (x right, y down, z along the view, i.e. up), and
+/// the range to the lamp along the optical axis. With it the tracker predicts where each track's
+/// image moves (the point-feature interaction matrix at that range) and gates tightly around the
+/// prediction; without it (valid = false) it gates match_gate around the last position.
+struct CameraMotion {
+  bool valid = false;
+  double vx = 0.0, vy = 0.0, vz = 0.0;  // [m/s] camera velocity, optical frame (vz > 0: rising)
+  double wx = 0.0, wy = 0.0, wz = 0.0;  // [rad/s] camera angular rate, optical frame
+  double range = 0.0;                   // [m] to the lamp along the optical axis (> 0)
+  /// [m] to the ice underside along the axis (0: unknown or above it). Distractors on the ice
+  /// move faster in the image than the lamp beyond it; a track's gate spans the predictions at
+  /// both ranges, so neither a lamp nor a sun patch is lost to the prediction.
+  double ice_range = 0.0;
+};
 
 struct TrackerParams {
   /// Time span of each track's seen/unseen history: the seed kept 24 frames at ~6 Hz. The span,
@@ -28,6 +45,19 @@ struct TrackerParams {
   /// it records nothing rather than "unseen" (a light counts only while in view). [px, 0..1000]
   double edge_margin = 12.0;
   int max_tracks = 64;  // [1..4096] the track pool; the longest-unseen track is recycled
+  /// A track unobserved for longer than this is never reported: it is a light that has left the
+  /// view or is hidden, not one between blinks. Longer than the dark phase of the slowest blink
+  /// (0.625 s at 0.8 Hz and 50 % duty) plus one frame at 6 Hz (0.17 s). Within it, a track is
+  /// also not reported once unobserved for longer than the longest interval between two of its
+  /// observations so far (+ half a frame), nor while it was last seen within edge_margin of the
+  /// image edge (it may have left the view), nor when it vanished while its lit phase was still
+  /// due to last (its seen run shorter than its shortest complete one by more than 1.5 frames:
+  /// hidden by the rim, not dark). [s, 0.05..10]
+  double max_age = 1.0;
+  /// With camera motion: the gate around each track's predicted direction is
+  /// motion_gate + motion_gate_fraction x the predicted displacement since its last update.
+  double motion_gate = 0.035;        // [rad, (0, pi]] 2 deg
+  double motion_gate_fraction = 0.3; // [-, 0..5]
 
   std::string validate() const;
 };
@@ -43,6 +73,7 @@ struct Target {
   double theta_y = 0.0;   // [rad]
   int score = 0;          // seen/unseen transitions within the history span
   bool seen_now = false;  // the track matched a candidate in this image
+  double age = 0.0;       // [s] image stamp minus the stamp of the track's last observation
 };
 
 /// The seed's blinking-light tracker. Every image: a complete bipartite graph between tracks and
@@ -56,7 +87,8 @@ struct Target {
 /// candidate while hidden. A track's
 /// score is the number of seen/unseen transitions within history_span; the best track at or
 /// above score_threshold (highest score, ties to the larger light, the current target kept while
-/// within one transition of the best) is returned.
+/// within one transition of the best) is returned, unless it is stale (see max_age): a stale
+/// track keeps its history but is not reported.
 /// No allocation after construction. Not thread-safe.
 class LightTracker {
  public:
@@ -67,8 +99,13 @@ class LightTracker {
   /// rejected: the extractor's rejected blobs (optional): an unmatched track on one of similar
   /// or larger size is obscured, not unseen (a sun patch crossing the area or roundness gate
   /// as it grows does not blink).
+  /// motion (optional): the camera's motion at this image (see CameraMotion).
   Target update(const std::vector<Candidate>& candidates, double stamp,
-                const std::vector<Candidate>* rejected = nullptr);
+                const std::vector<Candidate>* rejected = nullptr,
+                const CameraMotion* motion = nullptr);
+  /// The pinhole (distortion ignored) used to turn predicted directions into pixels and to tell
+  /// a prediction out of the image. Default: CameraIntrinsics().
+  void setCamera(const CameraIntrinsics& k) { camera_ = k; }
   void reset();
   /// Changes the gates and threshold while running (the rest of the parameters size the
   /// buffers). Throws std::invalid_argument, leaving the parameters unchanged, when invalid.
@@ -94,6 +131,14 @@ class LightTracker {
     float edge_distance = 1e9F;  // [px] when last seen
     double theta_x = 0.0, theta_y = 0.0;
     double last_seen = 0.0;  // [s]
+    double max_gap = 0.0;    // [s] longest interval between two observations so far
+    float gate = 0.0F;       // [rad] match gate this image (motion prediction)
+    double alt_x = 0.0, alt_y = 0.0;  // [rad] predicted direction at the ice range
+    double last_covered = -1e9;       // [s] last image it rode along a larger or rejected blob
+    double run_start = 0.0;           // [s] first observation of the current (or last) seen run
+    double min_lit = 0.0;             // [s] shortest complete seen run so far (0: none yet)
+    int seen_runs = 0;                // seen runs begun (the first one may be cut short)
+    int seen_frames = 0;              // images it was matched in, birth included
     bool seen_now = false;
     // Ring buffer of (stamp, state): 0 unseen, 1 seen, 2 the virtual unseen entry before birth.
     int head = 0;  // index of the oldest entry
@@ -112,6 +157,8 @@ class LightTracker {
   /// Index of a much larger candidate whose circle holds the track, or -1.
   int covered(int ti, const std::vector<Candidate>& candidates, int nc) const;
   int obscured(int ti, const std::vector<Candidate>& rejected) const;
+  /// The track may be reported now: observed recently enough and not possibly out of view.
+  bool fresh(const Track& t, double stamp) const;
   void expire(int ti, double now);
   int allocateTrack(double stamp);
 
@@ -119,11 +166,14 @@ class LightTracker {
   std::vector<Track> tracks_;
   std::vector<double> hist_stamp_;  // [max_tracks * capacity]
   std::vector<uint8_t> hist_seen_;
+  std::vector<Candidate> pool_;  // the candidates, then oversize rejected blobs
   std::vector<Edge> edges_;
   std::vector<int> track_degree_;
   std::vector<int> cand_degree_;
   std::vector<int> cand_match_;
   std::vector<int> track_match_;
+  void predict(const CameraMotion& m, double dt);
+  CameraIntrinsics camera_;
   uint32_t next_id_ = 1;
   uint32_t current_target_ = 0;
   bool have_stamp_ = false;
