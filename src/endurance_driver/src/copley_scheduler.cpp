@@ -28,27 +28,39 @@ bool CopleyScheduler::readsPosition(const copley::Reply& reply) {
          reply.command.reg == copley::kRegMotorPosition;
 }
 
-CopleyScheduler::Step CopleyScheduler::step(double t, std::size_t pending,
+CopleyScheduler::Step CopleyScheduler::step(double t, double wall, std::size_t pending,
                                             std::deque<copley::Command> queued) {
   Step out;
-  if (pending > 0 && t - oldest_pending_since_ > reply_timeout_) {
+  if (pending > 0 && wall - oldest_pending_since_ > reply_timeout_) {
     out.clear_pending = true;
     pending = 0;
     poll_outstanding_ = false;
+    quiet_ = true;
+    quiet_since_ = wall;
   }
-  out.send.assign(queued.begin(), queued.end());
+  deferred_.insert(deferred_.end(), queued.begin(), queued.end());
+  if (quiet_) {
+    if (wall - quiet_since_ <= reply_timeout_) return out;
+    quiet_ = false;
+  }
+  out.send.assign(deferred_.begin(), deferred_.end());
+  deferred_.clear();
   if (!poll_outstanding_ && t - last_poll_ >= poll_period_) {
     last_poll_ = t;
     poll_outstanding_ = true;
     for (std::uint16_t reg : kPollRegisters) out.send.push_back(copley::getCommand(reg, node_));
   }
-  if (!out.send.empty() && pending == 0) oldest_pending_since_ = t;
+  if (!out.send.empty() && pending == 0) oldest_pending_since_ = wall;
   return out;
 }
 
-void CopleyScheduler::replies(double t, bool poll_complete) {
+void CopleyScheduler::replies(double wall, bool poll_complete) {
+  if (quiet_) {
+    quiet_since_ = wall;  // a late answer: the line is not quiet yet
+    return;
+  }
   if (poll_complete) poll_outstanding_ = false;
-  oldest_pending_since_ = t;  // the next pending reply is due reply_timeout from now
+  oldest_pending_since_ = wall;  // the next pending reply is due reply_timeout from now
 }
 
 }  // namespace endurance_driver

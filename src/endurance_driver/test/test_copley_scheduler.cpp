@@ -28,7 +28,7 @@ TEST(CopleyScheduler, PollsAtItsRateWhenTheDriveAnswers) {
   std::vector<double> polls;
   for (int k = 0; k <= 100; ++k) {  // 1 s in 10 ms steps
     const double t = 0.01 * k;
-    const auto step = s.step(t, 0, none());
+    const auto step = s.step(t, t, 0, none());
     EXPECT_FALSE(step.clear_pending);
     if (!step.send.empty()) {
       polls.push_back(t);
@@ -66,27 +66,56 @@ TEST(CopleyScheduler, OnlyAPositionValueReadsThePosition) {
 
 TEST(CopleyScheduler, NoNewPollWhileOneIsOutstandingUntilTheReplyTimesOut) {
   CopleyScheduler s(0.1, 0.5);
-  ASSERT_EQ(s.step(0.0, 0, none()).send.size(), 4u);
+  ASSERT_EQ(s.step(0.0, 0.0, 0, none()).send.size(), 4u);
   for (double t = 0.1; t <= 0.5 + 1e-9; t += 0.1) {
-    const auto step = s.step(t, 4, none());  // four replies still pending
+    const auto step = s.step(t, t, 4, none());  // four replies still pending
     EXPECT_TRUE(step.send.empty()) << t;
     EXPECT_FALSE(step.clear_pending) << t;
   }
-  const auto late = s.step(0.51, 4, none());
+  const auto late = s.step(0.51, 0.51, 4, none());
   EXPECT_TRUE(late.clear_pending);  // lost: forget them
-  EXPECT_EQ(late.send.size(), 4u);  // and start a clean poll cycle
+  EXPECT_TRUE(late.send.empty());   // and let the line fall quiet first
+  EXPECT_TRUE(s.quieting());
+  EXPECT_TRUE(s.step(1.0, 1.0, 0, none()).send.empty());
+  EXPECT_EQ(s.step(1.02, 1.02, 0, none()).send.size(), 4u);  // quiet for 0.5 s: a clean poll
+}
+
+TEST(CopleyScheduler, LateAnswersAfterALostReplyAreNeverPairedWithNewCommands) {
+  CopleyScheduler s(0.1, 0.5);
+  ASSERT_EQ(s.step(0.0, 0.0, 0, none()).send.size(), 4u);
+  ASSERT_TRUE(s.step(0.6, 0.6, 4, none()).clear_pending);
+  // The forgotten poll's answers trickle in late; a command is queued meanwhile.
+  s.replies(0.7, false);
+  EXPECT_TRUE(s.step(0.75, 0.75, 0, oneCommand()).send.empty());
+  s.replies(0.9, false);
+  EXPECT_TRUE(s.step(1.2, 1.2, 0, none()).send.empty());  // 0.3 s after the last late answer
+  const auto resumed = s.step(1.45, 1.45, 0, none());
+  ASSERT_EQ(resumed.send.size(), 5u);  // the kept command first, then a clean poll cycle
+  EXPECT_EQ(resumed.send[0].type, copley::Command::Type::kSet);
+  EXPECT_EQ(resumed.send[1].reg, copley::kRegMotorPosition);
+  EXPECT_FALSE(s.quieting());
+}
+
+TEST(CopleyScheduler, PollsOnTheCallersClockAndTimesRepliesOnTheWall) {
+  // Ten times real time: 0.1 s of sim time between polls is 10 ms of wall clock, and a reply
+  // 40 ms late on the wall (0.4 s of sim time) is not overdue.
+  CopleyScheduler s(0.1, 0.1);
+  ASSERT_EQ(s.step(0.0, 0.0, 0, none()).send.size(), 4u);
+  EXPECT_FALSE(s.step(0.4, 0.04, 4, none()).clear_pending);
+  s.replies(0.045, true);
+  EXPECT_EQ(s.step(0.5, 0.05, 0, none()).send.size(), 4u);
 }
 
 TEST(CopleyScheduler, CommandsGoOutAtOnceAndDoNotPausePolls) {
   CopleyScheduler s(0.1, 0.5);
-  ASSERT_EQ(s.step(0.0, 0, none()).send.size(), 4u);
+  ASSERT_EQ(s.step(0.0, 0.0, 0, none()).send.size(), 4u);
   s.replies(0.004, true);
   // A command at 0.05 goes out on the next step, ahead of any poll.
-  const auto cmd = s.step(0.05, 0, oneCommand());
+  const auto cmd = s.step(0.05, 0.05, 0, oneCommand());
   ASSERT_EQ(cmd.send.size(), 1u);
   EXPECT_EQ(cmd.send[0].type, copley::Command::Type::kSet);
   // Its reply is still pending at 0.1: the poll goes out anyway, queued behind it.
-  const auto poll = s.step(0.1, 1, none());
+  const auto poll = s.step(0.1, 0.1, 1, none());
   EXPECT_EQ(poll.send.size(), 4u);
   EXPECT_FALSE(poll.clear_pending);
   EXPECT_TRUE(s.pollOutstanding());
@@ -94,12 +123,12 @@ TEST(CopleyScheduler, CommandsGoOutAtOnceAndDoNotPausePolls) {
 
 TEST(CopleyScheduler, TimeoutRunsFromTheDrivesLastAnswer) {
   CopleyScheduler s(0.1, 0.5);
-  ASSERT_EQ(s.step(0.0, 0, oneCommand()).send.size(), 5u);  // command + poll cycle
+  ASSERT_EQ(s.step(0.0, 0.0, 0, oneCommand()).send.size(), 5u);  // command + poll cycle
   // The drive answers slowly but steadily: one reply at 0.4 (the command's), more pending.
   s.replies(0.4, false);
-  EXPECT_FALSE(s.step(0.6, 4, none()).clear_pending);   // 0.2 s since its last answer
-  EXPECT_FALSE(s.step(0.89, 4, none()).clear_pending);  // 0.49 s: not yet overdue
-  EXPECT_TRUE(s.step(0.91, 4, none()).clear_pending);
+  EXPECT_FALSE(s.step(0.6, 0.6, 4, none()).clear_pending);   // 0.2 s since its last answer
+  EXPECT_FALSE(s.step(0.89, 0.89, 4, none()).clear_pending);  // 0.49 s: not yet overdue
+  EXPECT_TRUE(s.step(0.91, 0.91, 4, none()).clear_pending);
 }
 
 TEST(CopleyScheduler, RejectsNonPositivePeriods) {

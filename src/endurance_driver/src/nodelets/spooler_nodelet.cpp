@@ -65,7 +65,7 @@ class SpoolerDevice : public DriverNodelet {
         publishState(position_arrival_.isZero() ? arrival : position_arrival_);
         frameDecoded(arrival);
       }
-      scheduler_->replies(arrival.toSec(), completes);
+      scheduler_->replies(ros::WallTime::now().toSec(), completes);
     }
   }
 
@@ -75,7 +75,8 @@ class SpoolerDevice : public DriverNodelet {
       std::lock_guard<std::mutex> lock(mutex_);
       queued.swap(commands_);
     }
-    CopleyScheduler::Step step = scheduler_->step(now.toSec(), parser_.pending(), queued);
+    CopleyScheduler::Step step =
+        scheduler_->step(now.toSec(), ros::WallTime::now().toSec(), parser_.pending(), queued);
     if (step.clear_pending) reply_timeouts_ += parser_.clearPending();
     for (const auto& c : step.send) {
       parser_.expect(c);
