@@ -19,6 +19,7 @@ find_package(catkin REQUIRED COMPONENTS
   tf2
   tf2_eigen
   tf2_ros
+  topic_tools
   visualization_msgs
 )
 # Device emulators reuse endurance_driver's ROS-free protocol encoders (the one cross-package
@@ -35,7 +36,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_emulators
   CATKIN_DEPENDS endurance_common endurance_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs
-                 sensor_msgs std_msgs tf2 tf2_eigen tf2_ros visualization_msgs
+                 sensor_msgs std_msgs tf2 tf2_eigen tf2_ros topic_tools visualization_msgs
   DEPENDS EIGEN3 OpenCV
 )
 
@@ -46,6 +47,7 @@ include_directories(include ${EIGEN3_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS}
 add_library(${PROJECT_NAME}_core
   src/bathymetry_grid.cpp
   src/contact_model.cpp
+  src/lag_pacer.cpp
   src/lake_world.cpp
   src/simulator.cpp
   src/vehicle_dynamics.cpp
@@ -127,6 +129,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_world_errors.cpp
     test/test_dynamics.cpp
     test/test_world_mesh.cpp
+    test/test_lag_pacer.cpp
   )
   target_compile_definitions(test_${PROJECT_NAME}_core PRIVATE
     LAKE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

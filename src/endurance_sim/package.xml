@@ -30,6 +30,7 @@
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
+  <depend>topic_tools</depend>
   <depend>visualization_msgs</depend>
 
   <test_depend>roslaunch</test_depend>

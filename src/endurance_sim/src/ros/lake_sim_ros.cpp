@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 #include "endurance_common/ros_params.h"
@@ -42,6 +43,21 @@ void fillMesh(visualization_msgs::Marker& marker, const ColouredMesh& mesh) {
   marker.color.a = alpha;
 }
 
+// Whether a message definition's first field is `Header header` (comments and blank lines skipped).
+bool startsWithHeader(const std::string& definition) {
+  std::size_t at = 0;
+  while (at < definition.size()) {
+    const std::size_t end = std::min(definition.find('\n', at), definition.size());
+    std::string line = definition.substr(at, end - at);
+    at = end + 1;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    line = line.substr(first);
+    return line.rfind("Header header", 0) == 0 || line.rfind("std_msgs/Header header", 0) == 0;
+  }
+  return false;
+}
+
 }  // namespace
 
 LakeSimRos::LakeSimRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
@@ -72,7 +88,37 @@ void LakeSimRos::readParameters(endurance_common::ParamReader& p, SimConfig& c) 
   marker_cell_ = p.number("marker_cell", marker_cell_, 2.0, 500.0, "m");
   near_ice_radius_ = p.number("marker_near_ice_radius", near_ice_radius_, 2.0, 1000.0, "m");
   start_delay_ = p.number("start_delay", start_delay_, 0.0, 60.0, "s (wall clock)");
+  readPacing(p);
   c.validate("parameters of " + private_nh_.getNamespace());
+}
+
+void LakeSimRos::readPacing(endurance_common::ParamReader& p) {
+  using endurance_common::ParamError;
+  using endurance_common::ParamValue;
+  std::vector<std::string> topics;
+  if (const ParamValue* v = p.raw("pace/topics")) {
+    if (v->type() != ParamValue::Type::kList) {
+      throw ParamError(p.field("pace/topics"), p.field("pace/topics") +
+                                                   " must be a list of topic names, got " +
+                                                   ParamValue::typeName(v->type()));
+    }
+    for (std::size_t i = 0; i < v->items().size(); ++i) {
+      const ParamValue& e = v->items()[i];
+      if (e.type() != ParamValue::Type::kString || e.asString().empty()) {
+        throw ParamError(p.field("pace/topics"), p.field("pace/topics") + "[" +
+                                                     std::to_string(i) +
+                                                     "] must be a non-empty topic name");
+      }
+      topics.push_back(e.asString());
+    }
+  }
+  const std::vector<double> lags =
+      p.numbers("pace/max_lag", std::vector<double>(topics.size(), 0.25), topics.size(),
+                endurance_common::Range::aboveTo(0.0, 60.0), "s (sim time)");
+  const double stale = p.number("pace/stale_after", 1.0, 0.05, 60.0, "s (wall clock)");
+  std::vector<LagPacer::Consumer> consumers;
+  for (std::size_t i = 0; i < topics.size(); ++i) consumers.push_back({topics[i], lags[i]});
+  pacer_ = std::make_unique<LagPacer>(consumers, stale);
 }
 
 bool LakeSimRos::init() {
@@ -119,6 +165,16 @@ bool LakeSimRos::init() {
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
   command_sub_ = nh_.subscribe("thrusters/command", 10, &LakeSimRos::onThrusterCommand, this,
                                ros::TransportHints().tcpNoDelay());
+  for (std::size_t i = 0; i < pacer_->size(); ++i) {
+    const std::string topic = pacer_->consumer(i).name;
+    const boost::function<void(const topic_tools::ShapeShifter::ConstPtr&)> callback =
+        [this, i](const topic_tools::ShapeShifter::ConstPtr& m) { onPacedMessage(i, *m); };
+    pace_subs_.push_back(nh_.subscribe<topic_tools::ShapeShifter>(
+        topic, 10, callback, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    ROS_INFO("lake_sim: paced by %s: at most %.3f s of sim time ahead of its stamps (released "
+             "after %.1f s of wall clock without a message)",
+             nh_.resolveName(topic).c_str(), pacer_->consumer(i).max_lag, pacer_->staleAfter());
+  }
   if (publish_tf_) {
     tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   }
@@ -145,6 +201,59 @@ void LakeSimRos::onThrusterCommand(const endurance_msgs::ThrusterCommand::ConstP
   }
 }
 
+double LakeSimRos::wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void LakeSimRos::onPacedMessage(std::size_t i, const topic_tools::ShapeShifter& m) {
+  // Every paced message starts with a std_msgs/Header: seq (uint32), stamp (uint32 sec, nsec).
+  if (!startsWithHeader(m.getMessageDefinition()) || m.size() < 12) {
+    ROS_WARN_THROTTLE(10.0, "lake_sim: %s (%s) has no header stamp: it cannot pace the lake",
+                      pacer_->consumer(i).name.c_str(), m.getDataType().c_str());
+    return;
+  }
+  std::vector<std::uint8_t> buffer(m.size());
+  ros::serialization::OStream out(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
+  m.write(out);
+  std::uint32_t sec = 0, nsec = 0;
+  std::memcpy(&sec, buffer.data() + 4, 4);
+  std::memcpy(&nsec, buffer.data() + 8, 4);
+  pacer_->observe(i, sec + 1e-9 * nsec, sim_->time(), wallSeconds());
+}
+
+void LakeSimRos::waitForConsumers() {
+  const double next = sim_->time() + 1.0 / config_.physics_rate;
+  int who = pacer_->blocking(next, wallSeconds());
+  if (who < 0) return;
+  const double start = wallSeconds();
+  while (ros::ok() && who >= 0) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    ros::spinOnce();
+    const double now = wallSeconds();
+    const int still = pacer_->blocking(next, now);
+    if (still != who) {
+      pacer_->charge(static_cast<std::size_t>(who), now - start);
+    }
+    who = still;
+  }
+  held_wall_ += wallSeconds() - start;
+}
+
+void LakeSimRos::logPacing(double wall_elapsed, double sim_elapsed) const {
+  std::string s;
+  char line[256];
+  for (std::size_t i = 0; i < pacer_->size(); ++i) {
+    const LagPacer::Stats& st = pacer_->stats(i);
+    std::snprintf(line, sizeof line, "%s%s held %.1f s (largest lag %.3f s)", s.empty() ? "" : "; ",
+                  pacer_->consumer(i).name.c_str(), st.held_wall, st.max_lag);
+    s += line;
+  }
+  ROS_INFO("lake_sim: %.0f s of sim time in %.0f s of wall clock (%.2f x); waiting for: %s",
+           sim_elapsed, wall_elapsed, wall_elapsed > 0.0 ? sim_elapsed / wall_elapsed : 0.0,
+           s.c_str());
+}
+
 void LakeSimRos::run() {
   using Clock = std::chrono::steady_clock;
   rosgraph_msgs::Clock clock;
@@ -162,8 +271,22 @@ void LakeSimRos::run() {
   }
   auto wall_start = Clock::now();
   double sim_start = sim_->time();
+  const double run_wall_start = wallSeconds();
+  const double run_sim_start = sim_->time();
+  double next_log = run_wall_start + 60.0;
   while (ros::ok()) {
     ros::spinOnce();
+    if (pacer_->size() > 0) {
+      const double held_before = held_wall_;
+      waitForConsumers();
+      // Pacing resumes from the end of a wait rather than bursting to catch up with the wall.
+      wall_start += std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(held_wall_ - held_before));
+      if (wallSeconds() >= next_log) {
+        logPacing(wallSeconds() - run_wall_start, sim_->time() - run_sim_start);
+        next_log += 60.0;
+      }
+    }
     try {
       sim_->step();
     } catch (const std::exception& e) {

@@ -3,11 +3,14 @@
 #include <endurance_msgs/ThrusterCommand.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <topic_tools/shape_shifter.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "endurance_common/params.h"
+#include "endurance_sim/lag_pacer.h"
 #include "endurance_sim/lake_world.h"
 #include "endurance_sim/simulator.h"
 
@@ -15,7 +18,9 @@ namespace endurance_sim {
 
 // ROS wrapper of the Simulator: owns the clock. Each physics step advances sim time by a fixed
 // dt and publishes /clock; the loop is paced against the wall clock by real_time_factor (0 = as
-// fast as the CPU allows). Not a nodelet on purpose: it must run its own loop, and it is the
+// fast as the CPU allows) and held back by the paced consumers (LagPacer: ~pace/topics,
+// ~pace/max_lag, ~pace/stale_after), so that above real time the software under test never falls
+// further behind the simulated world than it would on the vehicle. Not a nodelet on purpose: it must run its own loop, and it is the
 // time source of every other node (they run with /use_sim_time).
 class LakeSimRos {
  public:
@@ -33,6 +38,12 @@ class LakeSimRos {
   void publishContacts(const ros::Time& stamp);
   void publishWorldMarkers();
   void readParameters(endurance_common::ParamReader& params, SimConfig& config);
+  void readPacing(endurance_common::ParamReader& params);
+  void onPacedMessage(std::size_t consumer, const topic_tools::ShapeShifter& m);
+  // Holds the sim time until every live paced consumer is within its max_lag of the next step.
+  void waitForConsumers();
+  void logPacing(double wall_elapsed, double sim_elapsed) const;
+  static double wallSeconds();
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
@@ -41,6 +52,9 @@ class LakeSimRos {
   ros::Publisher contacts_pub_;
   ros::Publisher markers_pub_;
   ros::Subscriber command_sub_;
+  std::vector<ros::Subscriber> pace_subs_;
+  std::unique_ptr<LagPacer> pacer_;
+  double held_wall_ = 0.0;  // [s] wall clock spent waiting for paced consumers
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
 
   std::shared_ptr<const LakeWorld> world_;
