@@ -12,7 +12,10 @@ constexpr std::uint16_t kPollRegisters[] = {copley::kRegMotorPosition, copley::k
 }  // namespace
 
 CopleyScheduler::CopleyScheduler(double poll_period, double reply_timeout, int node)
-    : poll_period_(poll_period), reply_timeout_(reply_timeout), node_(node) {
+    : poll_period_(poll_period),
+      reply_timeout_(reply_timeout),
+      quiet_time_(0.4 * reply_timeout),
+      node_(node) {
   if (!(poll_period > 0.0) || !(reply_timeout > 0.0)) {
     throw std::invalid_argument("CopleyScheduler: poll period and reply timeout must be > 0");
   }
@@ -40,7 +43,7 @@ CopleyScheduler::Step CopleyScheduler::step(double t, double wall, std::size_t p
   }
   deferred_.insert(deferred_.end(), queued.begin(), queued.end());
   if (quiet_) {
-    if (wall - quiet_since_ <= reply_timeout_) return out;
+    if (wall - quiet_since_ <= quiet_time_) return out;
     quiet_ = false;
   }
   out.send.assign(deferred_.begin(), deferred_.end());

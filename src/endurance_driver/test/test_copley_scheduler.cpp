@@ -76,8 +76,8 @@ TEST(CopleyScheduler, NoNewPollWhileOneIsOutstandingUntilTheReplyTimesOut) {
   EXPECT_TRUE(late.clear_pending);  // lost: forget them
   EXPECT_TRUE(late.send.empty());   // and let the line fall quiet first
   EXPECT_TRUE(s.quieting());
-  EXPECT_TRUE(s.step(1.0, 1.0, 0, none()).send.empty());
-  EXPECT_EQ(s.step(1.02, 1.02, 0, none()).send.size(), 4u);  // quiet for 0.5 s: a clean poll
+  EXPECT_TRUE(s.step(0.7, 0.7, 0, none()).send.empty());
+  EXPECT_EQ(s.step(0.72, 0.72, 0, none()).send.size(), 4u);  // quiet for 0.2 s: a clean poll
 }
 
 TEST(CopleyScheduler, LateAnswersAfterALostReplyAreNeverPairedWithNewCommands) {
@@ -88,8 +88,8 @@ TEST(CopleyScheduler, LateAnswersAfterALostReplyAreNeverPairedWithNewCommands) {
   s.replies(0.7, false);
   EXPECT_TRUE(s.step(0.75, 0.75, 0, oneCommand()).send.empty());
   s.replies(0.9, false);
-  EXPECT_TRUE(s.step(1.2, 1.2, 0, none()).send.empty());  // 0.3 s after the last late answer
-  const auto resumed = s.step(1.45, 1.45, 0, none());
+  EXPECT_TRUE(s.step(1.05, 1.05, 0, none()).send.empty());  // 0.15 s after the last late answer
+  const auto resumed = s.step(1.15, 1.15, 0, none());
   ASSERT_EQ(resumed.send.size(), 5u);  // the kept command first, then a clean poll cycle
   EXPECT_EQ(resumed.send[0].type, copley::Command::Type::kSet);
   EXPECT_EQ(resumed.send[1].reg, copley::kRegMotorPosition);

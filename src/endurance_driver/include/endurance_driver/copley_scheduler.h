@@ -13,8 +13,9 @@
 //  - After a lost reply the line must fall quiet before anything is sent again: the drive's
 //    replies carry no register, so a late answer to a forgotten command would otherwise be taken
 //    for the answer to the next one (a position read as the latched faults is a false fault).
-//    Nothing is sent until reply_timeout has passed without an answer; answers that arrive in the
-//    meantime are unsolicited (the caller's parser drops and counts them) and restart the wait.
+//    Nothing is sent until quiet_time (0.4 x reply_timeout) has passed without an answer; answers
+//    that arrive in the meantime are unsolicited (the caller's parser drops and counts them) and
+//    restart the wait.
 //    Commands queued meanwhile are kept and go out first, in order.
 //  - Poll periods run on the caller's clock `t` (sim time in simulation); reply timeouts on the
 //    wall clock `wall`, since how long a drive takes to answer is a property of the line.
@@ -60,6 +61,7 @@ class CopleyScheduler {
  private:
   double poll_period_;
   double reply_timeout_;
+  double quiet_time_;  // [s, wall] silence that ends the wait after a lost reply
   int node_;
   double last_poll_ = -1e300;
   double oldest_pending_since_ = 0.0;  // [s, wall] when the oldest pending reply became due
