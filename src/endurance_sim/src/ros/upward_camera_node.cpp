@@ -17,10 +17,13 @@
 //             image: where the lamp is while it is in the image, lit 1 or 0 for its dark phase;
 //             u, v, lit empty where no lamp is in the image), the labels evaluate_tracker reads.
 //
-// Each frame is rendered when a ground-truth message at or past the next frame time arrives,
-// with that message's state and stamp (so the image stamp is exactly the sim time of the pose it
-// shows; at 100 Hz ground truth the frame times jitter by up to 10 ms). A renderer slower than
-// the sim skips frames rather than falling behind; the count is logged.
+// Each frame is rendered with the first ground-truth message at or past the next frame time, with
+// that message's state and stamp (so the image stamp is exactly the sim time of the pose it
+// shows; at 100 Hz ground truth the frame times jitter by up to 10 ms). The ground truth is
+// queued for up to kTruthQueue messages (0.3 s at 100 Hz), so a renderer briefly slower than the
+// sim still renders every frame at its own instant, a little late; one further behind skips
+// frames rather than falling further behind, and the count is logged. The lake can wait for the
+// frames (lake_sim ~pace, pace_camera_lag < 0.3 s): then no frame is ever skipped.
 //
 // Frames reach the detector directly on camera_up/image_raw in simulation. The camera driver
 // (endurance_driver/camera, cv::VideoCapture) serves recorded video and the real camera; the
@@ -84,6 +87,9 @@ void loadCalibration(const std::string& path, CameraSpec* c) {
                                 e.what());
   }
 }
+
+// [messages] of ground truth held while a frame renders: 0.3 s at 100 Hz.
+constexpr uint32_t kTruthQueue = 30;
 
 class UpwardCameraNode {
  public:
@@ -173,8 +179,8 @@ class UpwardCameraNode {
 
     image_pub_ = nh_.advertise<sensor_msgs::Image>("camera_up/image_raw", 2);
     info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("camera_up/camera_info", 2);
-    // Queue of one: always render the newest state.
-    odom_sub_ = nh_.subscribe("sim/ground_truth", 1, &UpwardCameraNode::onOdom, this);
+    odom_sub_ = nh_.subscribe("sim/ground_truth", kTruthQueue, &UpwardCameraNode::onOdom, this,
+                              ros::TransportHints().tcpNoDelay());
     ROS_INFO(
         "upward_camera: %dx%d at %.1f Hz (sim time), hole (%.2f, %.2f) r %.2f m, ice %.2f m, "
         "light at %.2f m blinking %.2f Hz",
