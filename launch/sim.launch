@@ -9,8 +9,8 @@
   <arg name="drivers" default="true" doc="emulators + drivers + navigation filter in the loop"/>
   <arg name="docking" default="true" doc="simulated upward camera, light detector, Dock action server"/>
   <arg name="rviz_config" default="overview" doc="overview, melt_hole_approach or profiling"/>
-  <arg name="pace_odom_lag" default="0.1" doc="[s, sim time] the lake's lead on nav/odom"/>
-  <arg name="pace_camera_lag" default="0.15" doc="[s, sim time] the lake's lead on the upward camera's frames (its period 0.1 s + 0.05)"/>
+  <arg name="pace_odom_lag" default="0" doc="[s, sim time] the lake's lead on nav/odom (0: not paced)"/>
+  <arg name="pace_camera_lag" default="0" doc="[s, sim time] the lake's lead on the upward camera's frames (0: not paced; 0.15 = its period 0.1 s + 0.05)"/>
   <arg name="world_file" default="$(dirname)/../config/lake/west_lake_bonney.yaml"/>
   <arg name="sim_file" default="$(dirname)/../config/sim.yaml"/>
   <arg name="sensors_file" default="$(dirname)/../config/sim_sensors.yaml"/>
@@ -33,17 +33,19 @@
     <param name="vehicle_file" value="$(dirname)/../config/vehicle.yaml"/>
     <rosparam command="load" file="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
-    <!-- Bounded lag (LagPacer): the lake does not run ahead of the navigation filter's odometry
-         (with the drivers) and the upward camera's frames (with docking) by more than max_lag of
-         sim time, so that above real time or on a loaded machine the software sees the world
-         with the latency it would have on the vehicle. -->
-    <rosparam if="$(eval drivers and docking)" subst_value="true">
+    <!-- Bounded lag (LagPacer, off by default): with pace_camera_lag > 0 the lake does not run
+         ahead of the upward camera's frames by more than that much sim time, with
+         pace_odom_lag > 0 not ahead of the navigation filter's odometry. Measured on the 2-core
+         machine: camera pacing at 0.25 s holds the lake to 4.4-5.0 x with no frame skipped (the
+         renderer takes ~37 ms a frame beside the rest of the stack); odometry pacing at 0.1 s
+         stalled the lake at 10 x (docs/RESULTS.md). -->
+    <rosparam if="$(eval drivers and docking and float(pace_odom_lag) > 0 and float(pace_camera_lag) > 0)" subst_value="true">
       pace: {topics: [nav/odom, camera_up/camera_info], max_lag: [$(arg pace_odom_lag), $(arg pace_camera_lag)]}
     </rosparam>
-    <rosparam if="$(eval drivers and not docking)" subst_value="true">
+    <rosparam if="$(eval drivers and float(pace_odom_lag) > 0 and not (docking and float(pace_camera_lag) > 0))" subst_value="true">
       pace: {topics: [nav/odom], max_lag: [$(arg pace_odom_lag)]}
     </rosparam>
-    <rosparam if="$(eval docking and not drivers)" subst_value="true">
+    <rosparam if="$(eval docking and float(pace_camera_lag) > 0 and not (drivers and float(pace_odom_lag) > 0))" subst_value="true">
       pace: {topics: [camera_up/camera_info], max_lag: [$(arg pace_camera_lag)]}
     </rosparam>
     <!-- With the filter in the loop it owns map->odom->base_link; without, the simulator does. -->

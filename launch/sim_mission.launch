@@ -11,8 +11,8 @@
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="mission_overview"/>
   <arg name="real_time_factor" default="1.0"/>
-  <arg name="pace_odom_lag" default="0.1" doc="[s, sim time] the lake's lead on nav/odom (sim.launch)"/>
-  <arg name="pace_camera_lag" default="0.15" doc="[s, sim time] the lake's lead on the upward camera (sim.launch)"/>
+  <arg name="pace_odom_lag" default="0" doc="[s, sim time] the lake's lead on nav/odom (sim.launch; 0: not paced)"/>
+  <arg name="pace_camera_lag" default="0" doc="[s, sim time] the lake's lead on the upward camera (sim.launch; 0: not paced)"/>
   <!-- The sound speed profile the map re-ranges returns through: on the vehicle the deployment's
        CTD cast; here the simulated lake's water column stands in for one (a sonde's T and S
        errors, ~0.01 degC and ~0.01 PSU, move the sound speed by < 0.1 m/s). -->
