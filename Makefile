@@ -27,7 +27,8 @@ test: build
 # the drivers, the navigation filter, the controller, the profiler, docking and the mission
 # executive flying config/missions/default.yaml), from deploy to docked. RVIZ=1 shows it live in
 # rviz/mission_overview.rviz (VIEW picks another), RTF sets the real-time factor (0: as fast as
-# the machine allows), MISSION another mission file. Writes and prints a run folder under runs/.
+# the machine allows), MISSION another mission file, LAUNCH_ARGS further launch arguments. Writes
+# and prints a run folder under runs/.
 run: build
 	@RVIZ=$(RVIZ) RTF=$(RTF) VIEW=$(VIEW) bash scripts/run_mission.sh
 

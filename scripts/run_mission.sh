@@ -3,7 +3,8 @@
 # Writes a run folder (runs/<UTC time>/): the bag of the field topics, the exported profiles (CSV +
 # CF NetCDF), the sonar map (map/: map.bt, map_bathymetry.asc/.png, map_points.csv), the launch log,
 # summary.json and the post-mission report (report/report.html); prints its path. Ctrl-C ends the
-# mission cleanly and keeps everything recorded so far.
+# mission cleanly and keeps everything recorded so far. LAUNCH_ARGS passes further arguments to
+# sim_mission.launch (e.g. "pace_camera_lag:=0.25").
 set -u
 cd "$(dirname "$0")/.."
 source scripts/env.sh
@@ -22,7 +23,7 @@ port=${ROS_PORT:-11311}
 export ROS_MASTER_URI=http://127.0.0.1:$port
 setsid roslaunch -p "$port" launch/sim_mission.launch rviz:=$rviz rviz_config:="${VIEW:-mission_overview}" \
   real_time_factor:="$rtf" map_dir:="$run_dir/map" \
-  mission_file:="$mission" > "$run_dir/launch.log" 2>&1 &
+  mission_file:="$mission" ${LAUNCH_ARGS:-} > "$run_dir/launch.log" 2>&1 &
 launch_pid=$!
 stop() {
   [ -n "${bag_pid:-}" ] && kill -INT -- -"$bag_pid" 2>/dev/null
