@@ -155,7 +155,7 @@ class MissionFourPoints(unittest.TestCase):
     def test_mission_to_docked(self):
         expected = rospy.get_param("~expected_casts", 4)
         timeout = rospy.get_param("~mission_timeout", 3000.0)
-        deadline = time.time() + 2600.0  # wall: below 2 x on a loaded machine
+        deadline = time.time() + 2600.0  # wall: ~1 x on a loaded machine
         while time.time() < deadline and not rospy.is_shutdown():
             with self.lock:
                 m = self.current
