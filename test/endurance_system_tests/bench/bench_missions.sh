@@ -3,7 +3,8 @@
 # over its real transport, the navigation filter, the controller behind the watchdog, the profiler,
 # docking and the executive), headless:
 #   - MISSIONS (default 10) randomised profiling missions of 2-4 points within 60 m of the hole
-#     (bench seeds from 5000; the simulator has no water currents to randomise), at RTF 2, each with
+#     (bench seeds from 5000; the simulator has no water currents to randomise), asked for RTF 4
+#     with the lake paced by the upward camera (0.25 s, as the mission tests; ~3.5 x here), each with
 #     a DVL-bubble fault switched on for 30 s at a random time of its first transit;
 #     BENCH mission_success_pct (DONE with every point cast), mission_return_error_m (navigation
 #     against the simulator's truth when the ascent's search starts; mean and worst),
@@ -39,7 +40,8 @@ with open(sys.argv[2], "w") as f:
         f.write("  - {x: %.1f, y: %.1f}\n" % p)
 PY
   start=$(date +%s)
-  RUN_DIR="$out/run_$seed" MISSION="$PWD/$file" RTF=2 ROS_PORT=$((11500 + i % 50)) \
+  RUN_DIR="$out/run_$seed" MISSION="$PWD/$file" RTF=${BENCH_RTF:-4} ROS_PORT=$((11500 + i % 50)) \
+    LAUNCH_ARGS="pace_camera_lag:=${BENCH_PACE_CAMERA_LAG:-0.25}" \
     INJECT="dvl_bubbles:$((30 + seed % 60)):30" bash scripts/run_mission.sh > "$out/run_$seed.log" 2>&1
   summary="$out/run_$seed/summary.json"
   n=$((n + 1))
